@@ -1,0 +1,39 @@
+//! Bloy's approximation, Eqs. (6)-(7): Eq. (1) with every time derivative in the pitching-moment equation
+//! neglected (Eq. 5).
+
+use super::NotApplicable;
+use crate::mode::{ModeSolution, Roots};
+use crate::system::{normalize, Eigenvector};
+use crate::Derivatives;
+use num_complex::Complex64;
+
+/// Eq. (6): `lambda = b ± i sqrt(R_g (-R_z + R_M R_z,alpha / R_M,alpha) - b^2)` with
+/// `b = R_x/2 - R_M (R_x,alpha - R_g) / (2 R_M,alpha)`, and the eigenvector of Eq. (7).
+pub fn bloy(d: &Derivatives) -> Result<ModeSolution, NotApplicable> {
+    if d.rm_alpha == 0.0 {
+        return Err(NotApplicable::Singular("R_M,alpha = 0 in Eq. (6)"));
+    }
+    let m = d.rm / d.rm_alpha;
+    let b = 0.5 * d.rx - 0.5 * m * (d.rx_alpha - d.rg);
+    let roots = Roots::from_discriminant(b, b * b - d.rg * (-d.rz + m * d.rz_alpha));
+    Ok(ModeSolution {
+        roots,
+        eigenvector: eigenvector(d, roots.dominant()),
+    })
+}
+
+/// Eq. (7) for the eigenvalue `lambda`: with `m = R_M / R_M,alpha`,
+/// `(lambda, -m lambda, [-R_z + (R_z,alpha - lambda) m] lambda, 1, (R_z - R_z,alpha m) / lambda,
+/// -R_z + (R_z,alpha - lambda) m)`.
+pub fn eigenvector(d: &Derivatives, lambda: Complex64) -> Option<Eigenvector> {
+    let m = d.rm / d.rm_alpha;
+    let theta = -d.rz + (d.rz_alpha - lambda) * m;
+    normalize(&Eigenvector::new(
+        lambda,
+        -m * lambda,
+        theta * lambda,
+        Complex64::new(1.0, 0.0),
+        (d.rz - d.rz_alpha * m) / lambda,
+        theta,
+    ))
+}

@@ -1,0 +1,193 @@
+//! Phillips' improved approximation: Eqs. (16)-(17), (20), (22)-(34) and (38).
+//!
+//! Every complex quantity here is the one for the upper sign of `±`/`∓` in the paper, i.e. for the phugoid
+//! eigenvalue in the upper half-plane; the lower-sign values are the conjugates.
+
+use super::NotApplicable;
+use crate::damping::PhugoidRatios;
+use crate::mode::{ModeSolution, Roots};
+use crate::system::{normalize, Eigenvector};
+use crate::units::PerTau;
+use crate::Derivatives;
+use num_complex::Complex64;
+
+/// The complex coefficients `R_xc`, `R_zc` that relate Δα and Δq to Δv (Eq. 15).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ComplexCoefficients {
+    /// `R_xc`: Δα = R_xc Δv.
+    pub rxc: Complex64,
+    /// `R_zc`: Δq = R_zc Δv.
+    pub rzc: Complex64,
+}
+
+fn denominator(d: &Derivatives) -> Result<f64, NotApplicable> {
+    let den = d.pitch_denominator();
+    if den == 0.0 || !den.is_finite() {
+        Err(NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"))
+    } else {
+        Ok(den)
+    }
+}
+
+/// `R_xa = R_z R_M,q / (R_M,alpha - R_z,alpha R_M,q)`, Eq. (25).
+pub fn rxa(d: &Derivatives) -> Result<f64, NotApplicable> {
+    Ok(d.rz * d.rm_q / denominator(d)?)
+}
+
+/// `R_za = -R_z R_M,alpha / (R_M,alpha - R_z,alpha R_M,q)`, Eq. (26).
+pub fn rza(d: &Derivatives) -> Result<f64, NotApplicable> {
+    Ok(-d.rz * d.rm_alpha / denominator(d)?)
+}
+
+/// `R_xp = (R_M,alpha + R_M,q^2) / (R_M,q (R_M,alpha - R_z,alpha R_M,q))`, Eq. (27).
+pub fn rxp(d: &Derivatives) -> Result<f64, NotApplicable> {
+    if d.rm_q == 0.0 {
+        return Err(NotApplicable::Singular("R_M,q = 0 in Eq. (27)"));
+    }
+    Ok((d.rm_alpha + d.rm_q * d.rm_q) / (d.rm_q * denominator(d)?))
+}
+
+/// `R_zp = (R_z,alpha + R_M,q) / (R_M,alpha - R_z,alpha R_M,q)`, Eq. (28).
+pub fn rzp(d: &Derivatives) -> Result<f64, NotApplicable> {
+    Ok((d.rz_alpha + d.rm_q) / denominator(d)?)
+}
+
+/// The dimensionless undamped natural frequency `w_n = sqrt(R_g R_za)`, Eq. (33).
+pub fn natural_frequency(d: &Derivatives) -> Result<f64, NotApplicable> {
+    let w2 = d.rg * rza(d)?;
+    if w2 >= 0.0 {
+        Ok(w2.sqrt())
+    } else {
+        Err(NotApplicable::NoNaturalFrequency)
+    }
+}
+
+impl ComplexCoefficients {
+    /// Eqs. (16)-(17), exact in `w_n`:
+    /// `R_xc = R_z (R_M,q - i w_n) / D`, `R_zc = -R_z R_M,alpha / D`, with
+    /// `D = R_M,alpha - R_z,alpha R_M,q + w_n^2 + i w_n (R_z,alpha + R_M,q)`.
+    pub fn exact(d: &Derivatives, wn: f64) -> Self {
+        let den = Complex64::new(d.pitch_denominator() + wn * wn, wn * (d.rz_alpha + d.rm_q));
+        Self {
+            rxc: Complex64::new(d.rz * d.rm_q, -d.rz * wn) / den,
+            rzc: Complex64::new(-d.rz * d.rm_alpha, 0.0) / den,
+        }
+    }
+
+    /// Eqs. (23)-(24), first order in `w_n`: `R_xc = R_xa (1 - i w_n R_xp)`, `R_zc = R_za (1 - i w_n R_zp)`
+    /// (Eqs. 25-28). The paper's printed approximate eigenvector (Results, Eqs. 20 and 38) is computed
+    /// with these, with `w_n` from Eq. (33).
+    pub fn linearized(d: &Derivatives, wn: f64) -> Result<Self, NotApplicable> {
+        Ok(Self {
+            rxc: rxa(d)? * Complex64::new(1.0, -wn * rxp(d)?),
+            rzc: rza(d)? * Complex64::new(1.0, -wn * rzp(d)?),
+        })
+    }
+}
+
+/// Eq. (22): the roots of `lambda^2 - (R_x + R_x,alpha R_xc) lambda + R_g R_zc = 0` (Eq. 21). The coefficients
+/// are complex, so the two roots are not conjugates; the one in the upper half-plane is the phugoid
+/// eigenvalue for the upper sign. Where neither root lies above the real axis the approximation predicts
+/// no oscillation and the real parts of both roots are returned.
+pub fn eq22(d: &Derivatives, c: &ComplexCoefficients) -> Roots {
+    let b = 0.5 * (d.rx + d.rx_alpha * c.rxc);
+    let s = (b * b - d.rg * c.rzc).sqrt();
+    let (r1, r2) = (b + s, b - s);
+    let upper = if r1.im >= r2.im { r1 } else { r2 };
+    if upper.im > 0.0 {
+        Roots::Oscillatory(PerTau(upper))
+    } else {
+        Roots::from_pair(r1.re.into(), r2.re.into())
+    }
+}
+
+/// Eq. (29): Eq. (22) with the first-order coefficients of Eqs. (23)-(24) and `w_n` of Eq. (33).
+pub fn eq29(d: &Derivatives) -> Result<Roots, NotApplicable> {
+    let c = ComplexCoefficients::linearized(d, natural_frequency(d)?)?;
+    Ok(eq22(d, &c))
+}
+
+/// Eq. (32): `lambda = b + w_n R_zp sqrt(R_g R_za) / 2 ± i sqrt(R_g R_za - b^2)`, with
+/// `b = (R_x + R_x,alpha R_xa) / 2` and `w_n` of Eq. (33).
+///
+/// The paper typesets the phase term as `(w_n R_zp) sqrt(R_g R_za / 2)`; the sentence that follows it, the
+/// expansion of Eq. (31) and Eq. (34) all give `w_n R_zp sqrt(R_g R_za) / 2`, which is what is used.
+pub fn eq32(d: &Derivatives) -> Result<Roots, NotApplicable> {
+    let wn = natural_frequency(d)?;
+    let b = 0.5 * (d.rx + d.rx_alpha * rxa(d)?);
+    let w2 = d.rg * rza(d)?;
+    let phase = 0.5 * wn * rzp(d)? * w2.sqrt();
+    Ok(Roots::from_discriminant(b + phase, b * b - w2))
+}
+
+/// Eq. (34): `lambda = (R_z/2) {[(R_x/R_z) + R_d - R_p] ± i sqrt(-(4 R_g/R_z) R_s - [(R_x/R_z) + R_d]^2)}`,
+/// with the ratios of Eqs. (35)-(37).
+pub fn eq34(d: &Derivatives, r: &PhugoidRatios) -> Result<Roots, NotApplicable> {
+    if d.rz == 0.0 {
+        return Err(NotApplicable::Singular("R_z = 0 in Eq. (34)"));
+    }
+    let h = 0.5 * d.rz;
+    let x = d.rx / d.rz + r.pitch_damping;
+    let under = -(4.0 * d.rg / d.rz) * r.stability - x * x;
+    Ok(Roots::from_discriminant(
+        h * (x - r.phase_divergence),
+        -h * h * under,
+    ))
+}
+
+/// Eq. (38), level flight with thrust independent of airspeed and aligned with the flight direction:
+/// `lambda = R_g {[-(C_D/C_L) - R_d + R_p] ± i sqrt(2 R_s - [(C_D/C_L) + R_d]^2)}`.
+pub fn eq38(d: &Derivatives, cd_over_cl: f64, r: &PhugoidRatios) -> Roots {
+    let x = cd_over_cl + r.pitch_damping;
+    Roots::from_discriminant(
+        d.rg * (-x + r.phase_divergence),
+        -d.rg * d.rg * (2.0 * r.stability - x * x),
+    )
+}
+
+/// Eq. (20): `(lambda, R_xc lambda, R_zc lambda, 1, R_xc - R_zc / lambda, R_zc)`.
+pub fn eigenvector(lambda: Complex64, c: &ComplexCoefficients) -> Option<Eigenvector> {
+    normalize(&Eigenvector::new(
+        lambda,
+        c.rxc * lambda,
+        c.rzc * lambda,
+        Complex64::new(1.0, 0.0),
+        c.rxc - c.rzc / lambda,
+        c.rzc,
+    ))
+}
+
+/// The eigenvector of Eq. (20) with the coefficients of Eqs. (23)-(24), where the roots are oscillatory.
+fn with_linearized_vector(d: &Derivatives, roots: Roots) -> Result<ModeSolution, NotApplicable> {
+    let eigenvector = match roots.oscillatory() {
+        Some(l) => eigenvector(
+            l.0,
+            &ComplexCoefficients::linearized(d, natural_frequency(d)?)?,
+        ),
+        None => None,
+    };
+    Ok(ModeSolution { roots, eigenvector })
+}
+
+/// The `phillips` method: Eq. (34) with the eigenvector of Eq. (20) (coefficients of Eqs. 23-24).
+pub fn phillips(d: &Derivatives) -> Result<ModeSolution, NotApplicable> {
+    let roots = eq34(d, &PhugoidRatios::new(d)?)?;
+    with_linearized_vector(d, roots)
+}
+
+/// The `phillips_level` method: Eq. (38) with the eigenvector of Eq. (20) (coefficients of Eqs. 23-24).
+pub fn phillips_level(d: &Derivatives, cd_over_cl: f64) -> Result<ModeSolution, NotApplicable> {
+    let roots = eq38(d, cd_over_cl, &PhugoidRatios::new(d)?);
+    with_linearized_vector(d, roots)
+}
+
+/// The `phillips_quadratic` method: Eq. (22) with the coefficients of Eqs. (16)-(17) at `w_n` of Eq. (33),
+/// and the eigenvector of Eq. (20) with the same coefficients.
+pub fn phillips_quadratic(d: &Derivatives) -> Result<ModeSolution, NotApplicable> {
+    let c = ComplexCoefficients::exact(d, natural_frequency(d)?);
+    let roots = eq22(d, &c);
+    Ok(ModeSolution {
+        roots,
+        eigenvector: roots.oscillatory().and_then(|l| eigenvector(l.0, &c)),
+    })
+}

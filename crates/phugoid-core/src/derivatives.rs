@@ -1,0 +1,184 @@
+//! The eight dimensionless derivatives of Eq. (1) and their reduction from dimensional data, Eq. (4).
+
+use crate::case::Case;
+use crate::error::{finite, positive, InputError};
+use crate::units::ReferenceScales;
+
+/// The dimensionless derivatives on the right-hand side of Eq. (1).
+///
+/// `rx`, `rz`, `rm` are the changes of axial force, normal force and pitching moment with forward velocity;
+/// `rx_alpha`, `rz_alpha`, `rm_alpha` with angle of attack; `rm_q` with pitch rate (the paper's R_M,w-bar);
+/// `rg = g cbar / 2 V0^2` is the dimensionless gravity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Derivatives {
+    /// R_x.
+    pub rx: f64,
+    /// R_z.
+    pub rz: f64,
+    /// R_M.
+    pub rm: f64,
+    /// R_g.
+    pub rg: f64,
+    /// R_x,alpha.
+    pub rx_alpha: f64,
+    /// R_z,alpha.
+    pub rz_alpha: f64,
+    /// R_M,alpha.
+    pub rm_alpha: f64,
+    /// R_M,q (R_M,w-bar).
+    pub rm_q: f64,
+}
+
+impl Derivatives {
+    /// Names in the order of [`Derivatives::to_array`], as used by case files, CSV columns and Python.
+    pub const NAMES: [&'static str; 8] = [
+        "rx", "rz", "rm", "rg", "rx_alpha", "rz_alpha", "rm_alpha", "rm_q",
+    ];
+
+    /// The derivatives as printed in the paper's Results section (rounded to the printed digits).
+    pub const PAPER: Derivatives = Derivatives {
+        rx: -0.00071,
+        rz: -0.00556,
+        rm: 0.0,
+        rg: 0.00278,
+        rx_alpha: 0.00030,
+        rz_alpha: -0.03151,
+        rm_alpha: -0.00220,
+        rm_q: -0.03212,
+    };
+
+    /// All finite, and `rg > 0` (gravity and airspeed are positive, and every approximation scales by it).
+    pub fn validate(&self) -> Result<(), InputError> {
+        for (name, value) in Self::NAMES.iter().zip(self.to_array()) {
+            finite(&format!("derivatives.{name}"), value)?;
+        }
+        positive("derivatives.rg", self.rg)?;
+        Ok(())
+    }
+
+    /// `[rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q]`.
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.rx,
+            self.rz,
+            self.rm,
+            self.rg,
+            self.rx_alpha,
+            self.rz_alpha,
+            self.rm_alpha,
+            self.rm_q,
+        ]
+    }
+
+    /// The inverse of [`Derivatives::to_array`].
+    pub fn from_array(a: [f64; 8]) -> Self {
+        Self {
+            rx: a[0],
+            rz: a[1],
+            rm: a[2],
+            rg: a[3],
+            rx_alpha: a[4],
+            rz_alpha: a[5],
+            rm_alpha: a[6],
+            rm_q: a[7],
+        }
+    }
+
+    /// `R_M,alpha - R_z,alpha R_M,q`, the denominator shared by Eqs. (25)-(28) and (35)-(37).
+    pub fn pitch_denominator(&self) -> f64 {
+        self.rm_alpha - self.rz_alpha * self.rm_q
+    }
+}
+
+/// Eq. (4): the dimensionless derivatives of a dimensional case.
+///
+/// With `k = rho A_w cbar / 2m` and `k_M = rho A_w cbar^3 / 8 I_yy`:
+/// `R_x = k [-C_D + cos(alpha_T) F_T,V / (rho A_w V0)]`,
+/// `R_z = k [-C_L - sin(alpha_T) F_T,V / (rho A_w V0)]`,
+/// `R_M = 2 k_M (-F_T / (rho V0^2 A_w / 2) + F_T,V / (rho V0 A_w)) (z_T cos alpha_T + x_T sin alpha_T) / cbar`,
+/// `R_g = g cbar / 2V0^2`, `R_x,alpha = k (C_L - C_D,alpha) / 2`, `R_z,alpha = k (-C_L,alpha - C_D) / 2`,
+/// `R_M,alpha = k_M C_M,alpha`, `R_M,q = k_M C_M,q`.
+///
+/// The case is not validated here; [`Case::derivatives`] is the checked entry point.
+pub fn reduce(case: &Case) -> Derivatives {
+    let a = &case.airplane;
+    let c = &case.condition;
+    let aero = &case.aero;
+    let rho = c.density.0;
+    let s = a.wing_area.0;
+    let cbar = a.chord.0;
+    let v0 = c.airspeed.0;
+    let k = rho * s * cbar / (2.0 * a.mass.0);
+    let k_m = rho * s * cbar.powi(3) / (8.0 * a.iyy.0);
+
+    let (dtdv_x, dtdv_z, rm) = match &case.thrust {
+        None => (0.0, 0.0, 0.0),
+        Some(t) => {
+            let (sin, cos) = t.angle.0.sin_cos();
+            let dtdv = t.dthrust_dv.0 / (rho * s * v0);
+            let arm = (t.z_offset.0 * cos + t.x_offset.0 * sin) / cbar;
+            let rm = 2.0 * k_m * (-t.thrust.0 / (0.5 * rho * v0 * v0 * s) + dtdv) * arm;
+            (cos * dtdv, sin * dtdv, rm)
+        }
+    };
+
+    Derivatives {
+        rx: k * (-aero.cd + dtdv_x),
+        rz: k * (-aero.cl - dtdv_z),
+        rm,
+        rg: c.gravity.0 * cbar / (2.0 * v0 * v0),
+        rx_alpha: 0.5 * k * (aero.cl - aero.cd_alpha),
+        rz_alpha: 0.5 * k * (-aero.cl_alpha - aero.cd),
+        rm_alpha: k_m * aero.cm_alpha,
+        rm_q: k_m * aero.cm_q,
+    }
+}
+
+/// The input of every solver: the derivatives of Eq. (1), optionally the drag-to-lift ratio C_D/C_L (needed by
+/// Eqs. 11 and 38) and the reference scales (needed for anything in seconds).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Model {
+    /// The eight derivatives.
+    pub derivatives: Derivatives,
+    /// C_D/C_L at equilibrium, when known.
+    pub cd_over_cl: Option<f64>,
+    /// V0 and cbar, when known.
+    pub scales: Option<ReferenceScales>,
+}
+
+impl Model {
+    /// A model from derivatives alone.
+    pub fn from_derivatives(derivatives: Derivatives) -> Self {
+        Self {
+            derivatives,
+            cd_over_cl: None,
+            scales: None,
+        }
+    }
+
+    /// The paper's Results example: printed derivatives, printed C_D/C_L = 0.050/0.393, V0 = 54.864 m/s,
+    /// cbar = 1.709 m.
+    pub fn paper() -> Self {
+        Self {
+            derivatives: Derivatives::PAPER,
+            cd_over_cl: Some(0.050 / 0.393),
+            scales: Some(ReferenceScales {
+                airspeed: crate::units::MetersPerSecond(54.864),
+                chord: crate::units::Meters(1.709),
+            }),
+        }
+    }
+
+    /// Derivatives finite (`rg > 0`), C_D/C_L finite, scales positive.
+    pub fn validate(&self) -> Result<(), InputError> {
+        self.derivatives.validate()?;
+        if let Some(r) = self.cd_over_cl {
+            finite("derivatives.cd_over_cl", r)?;
+        }
+        if let Some(s) = &self.scales {
+            ReferenceScales::new(s.airspeed, s.chord)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,135 @@
+//! The exact solution of Eq. (1): all six eigenvalues, the phugoid and short-period pairs, their eigenvectors.
+//!
+//! This is the generic path: nalgebra's real Schur decomposition of the 6x6 matrix for the eigenvalues and
+//! the null space of `A - lambda I` (complex SVD) for each eigenvector. It makes no use of the structure of
+//! Eq. (1) and is the reference every faster or approximate solver is checked against.
+//!
+//! Identification does not rely on the order the solver returns. Eq. (1) has two rigid-body roots at zero
+//! exactly (Δξ and Δζ feed nothing back); the two eigenvalues closest to zero are taken to be those. The
+//! remaining four form two pairs, and the phugoid is the pair with the lower undamped natural frequency
+//! `sqrt(|lambda_1 lambda_2|)`:
+//! - two complex pairs: each is a conjugate pair;
+//! - one complex pair and two real roots: the real roots form the other pair;
+//! - four real roots: the two of smallest magnitude form the phugoid.
+
+use crate::error::{Error, InputError};
+use crate::mode::{ModeSolution, Roots};
+use crate::system::{normalize, system_matrix, Eigenvector};
+use crate::Derivatives;
+use nalgebra::{Matrix6, Schur};
+use num_complex::Complex64;
+
+/// The exact solution of Eq. (1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExactSolution {
+    /// All six eigenvalues per unit tau: `[rigid, rigid, phugoid pair, short-period pair]` with each pair
+    /// ordered as [`Roots::both`] gives it.
+    pub eigenvalues: [Complex64; 6],
+    /// The phugoid pair and its eigenvector.
+    pub phugoid: ModeSolution,
+    /// The short-period pair and its eigenvector.
+    pub short_period: ModeSolution,
+}
+
+/// Maximum QR sweeps of the Schur decomposition; far above what a 6x6 needs, a bound for pathological input.
+const MAX_SCHUR_ITERATIONS: usize = 10_000;
+
+/// The six eigenvalues of Eq. (1), unordered, by nalgebra's real Schur decomposition.
+pub fn eigenvalues(d: &Derivatives) -> Result<[Complex64; 6], Error> {
+    let a = system_matrix(d);
+    let schur =
+        Schur::try_new(a, f64::EPSILON, MAX_SCHUR_ITERATIONS).ok_or(Error::NoConvergence {
+            what: "the Schur decomposition of Eq. (1)",
+        })?;
+    let ev = schur.complex_eigenvalues();
+    Ok([ev[0], ev[1], ev[2], ev[3], ev[4], ev[5]])
+}
+
+/// The rigid-body pair removed and the four dynamic roots paired: `(phugoid, short_period)`.
+pub fn identify_modes(eigenvalues: &[Complex64; 6]) -> (Roots, Roots) {
+    let mut ev = *eigenvalues;
+    ev.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+    let dynamic = [ev[2], ev[3], ev[4], ev[5]];
+    let (first, second) = pair_roots(dynamic);
+    if first.undamped_frequency() <= second.undamped_frequency() {
+        (first, second)
+    } else {
+        (second, first)
+    }
+}
+
+/// Split four roots of a real quartic into two pairs (see the module documentation).
+fn pair_roots(r: [Complex64; 4]) -> (Roots, Roots) {
+    let upper: Vec<Complex64> = r.iter().copied().filter(|z| z.im > 0.0).collect();
+    let lower: Vec<Complex64> = r.iter().copied().filter(|z| z.im < 0.0).collect();
+    let mut real: Vec<f64> = r.iter().filter(|z| z.im == 0.0).map(|z| z.re).collect();
+    real.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+    let nearest_conjugate = |u: Complex64| {
+        lower
+            .iter()
+            .copied()
+            .min_by(|a, b| (u - a.conj()).norm().total_cmp(&(u - b.conj()).norm()))
+            .unwrap_or(u.conj())
+    };
+    match (upper.len(), real.len()) {
+        (2, 0) => (
+            Roots::from_pair(upper[0], nearest_conjugate(upper[0])),
+            Roots::from_pair(upper[1], nearest_conjugate(upper[1])),
+        ),
+        (1, 2) => (
+            Roots::from_pair(upper[0], nearest_conjugate(upper[0])),
+            Roots::from_pair(real[0].into(), real[1].into()),
+        ),
+        _ => {
+            // Four real roots (or, defensively, any other split): pair by magnitude.
+            let mut all = r;
+            all.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+            (
+                Roots::from_pair(all[0], all[1]),
+                Roots::from_pair(all[2], all[3]),
+            )
+        }
+    }
+}
+
+/// The eigenvector of `a` for `lambda`: the right singular vector of `A - lambda I` with the smallest
+/// singular value, normalized as the paper prints (unit 2-norm, Δζ real and positive).
+pub fn null_vector(a: &Matrix6<f64>, lambda: Complex64) -> Option<Eigenvector> {
+    let shifted = a.map(|x| Complex64::new(x, 0.0)) - Matrix6::<Complex64>::identity() * lambda;
+    let svd = shifted.try_svd(false, true, f64::EPSILON, MAX_SCHUR_ITERATIONS)?;
+    let v_t = svd.v_t?;
+    let k = svd.singular_values.imin();
+    let v: Eigenvector = v_t.row(k).transpose().map(|z| z.conj());
+    normalize(&v)
+}
+
+/// The exact solution of Eq. (1) by the generic path.
+pub fn solve(d: &Derivatives) -> Result<ExactSolution, Error> {
+    d.validate()?;
+    let ev = eigenvalues(d)?;
+    let (phugoid, short_period) = identify_modes(&ev);
+    for (roots, name) in [(phugoid, "phugoid"), (short_period, "short period")] {
+        if !roots.is_finite() {
+            return Err(InputError::new(
+                format!("derivatives ({name} eigenvalue)"),
+                roots.dominant().re,
+                "derivatives small enough for finite eigenvalues",
+            )
+            .into());
+        }
+    }
+    let a = system_matrix(d);
+    let mode = |roots: Roots| ModeSolution {
+        roots,
+        eigenvector: null_vector(&a, roots.dominant()),
+    };
+    let mut sorted = ev;
+    sorted.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
+    let [p1, p2] = phugoid.both();
+    let [s1, s2] = short_period.both();
+    Ok(ExactSolution {
+        eigenvalues: [sorted[0], sorted[1], p1, p2, s1, s2],
+        phugoid: mode(phugoid),
+        short_period: mode(short_period),
+    })
+}

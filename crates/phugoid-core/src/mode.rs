@@ -1,0 +1,190 @@
+//! What a user reads off a mode's eigenvalues: oscillatory or not, divergent or not, period, frequencies,
+//! damping ratio and the time to half or double amplitude.
+
+use crate::system::Eigenvector;
+use crate::units::{PerSecond, PerSecondRate, PerTau, ReferenceScales, Seconds};
+use num_complex::Complex64;
+
+/// The two roots of a mode of Eq. (1) (the phugoid or the short period).
+///
+/// An oscillatory mode is a complex-conjugate pair, stored by its member in the upper half-plane. A mode
+/// that is not oscillatory (the pair split into two real roots, e.g. at low pitch stability) is a result,
+/// not an error: it is stored as its two real roots in ascending order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Roots {
+    /// `lambda` and its conjugate; `lambda.im > 0`.
+    Oscillatory(PerTau),
+    /// Two real roots, `[smaller, larger]`.
+    Real([f64; 2]),
+}
+
+impl Roots {
+    /// The roots of a pair given as two (possibly complex) values, classified: a pair with nonzero imaginary
+    /// parts is oscillatory (stored with `im > 0`), otherwise two real roots sorted ascending.
+    pub fn from_pair(a: Complex64, b: Complex64) -> Self {
+        if a.im != 0.0 || b.im != 0.0 {
+            let upper = if a.im >= b.im { a } else { b };
+            if upper.im > 0.0 {
+                // Average with the partner's conjugate: the pair is conjugate up to rounding.
+                let partner = if a.im >= b.im { b } else { a };
+                let mean = 0.5 * (upper + partner.conj());
+                return Roots::Oscillatory(PerTau(Complex64::new(mean.re, mean.im.abs())));
+            }
+        }
+        let (x, y) = (a.re, b.re);
+        Roots::Real(if x <= y { [x, y] } else { [y, x] })
+    }
+
+    /// From a closed form `re ± sqrt(disc)`: oscillatory when `disc < 0`, two real roots otherwise.
+    pub fn from_discriminant(re: f64, disc: f64) -> Self {
+        if disc < 0.0 {
+            Roots::Oscillatory(PerTau(Complex64::new(re, (-disc).sqrt())))
+        } else {
+            let s = disc.sqrt();
+            Roots::Real([re - s, re + s])
+        }
+    }
+
+    /// True for a complex pair.
+    pub fn is_oscillatory(&self) -> bool {
+        matches!(self, Roots::Oscillatory(_))
+    }
+
+    /// True when any root has a positive real part (the motion grows).
+    pub fn is_divergent(&self) -> bool {
+        self.dominant().re > 0.0
+    }
+
+    /// True when every root is finite.
+    pub fn is_finite(&self) -> bool {
+        match self {
+            Roots::Oscillatory(l) => l.0.re.is_finite() && l.0.im.is_finite(),
+            Roots::Real([a, b]) => a.is_finite() && b.is_finite(),
+        }
+    }
+
+    /// The root that governs the long-term motion: the upper one of a complex pair, or the real root with
+    /// the larger real part (slowest decay or fastest growth). Eigenvectors are given for this root.
+    pub fn dominant(&self) -> Complex64 {
+        match self {
+            Roots::Oscillatory(l) => l.0,
+            Roots::Real([_, b]) => Complex64::new(*b, 0.0),
+        }
+    }
+
+    /// The upper-half-plane eigenvalue of an oscillatory pair, `None` for real roots.
+    pub fn oscillatory(&self) -> Option<PerTau> {
+        match self {
+            Roots::Oscillatory(l) => Some(*l),
+            Roots::Real(_) => None,
+        }
+    }
+
+    /// Both roots as complex values.
+    pub fn both(&self) -> [Complex64; 2] {
+        match self {
+            Roots::Oscillatory(l) => [l.0, l.0.conj()],
+            Roots::Real([a, b]) => [Complex64::new(*a, 0.0), Complex64::new(*b, 0.0)],
+        }
+    }
+
+    /// Undamped natural frequency per unit tau, `sqrt(|lambda_1 lambda_2|)`.
+    pub fn undamped_frequency(&self) -> f64 {
+        let [a, b] = self.both();
+        (a * b).norm().sqrt()
+    }
+
+    /// Damped frequency per unit tau (imaginary part); zero for real roots.
+    pub fn damped_frequency(&self) -> f64 {
+        self.oscillatory().map_or(0.0, |l| l.0.im)
+    }
+
+    /// Damping ratio `-(lambda_1 + lambda_2) / (2 sqrt(lambda_1 lambda_2))`, with its sign (negative when
+    /// divergent). For real roots of the same sign it is `>= 1` in magnitude; for real roots of opposite signs
+    /// (a static divergence) it is undefined and `None`.
+    pub fn damping_ratio(&self) -> Option<f64> {
+        let [a, b] = self.both();
+        let product = (a * b).re;
+        if product > 0.0 {
+            Some(-(a + b).re / (2.0 * product.sqrt()))
+        } else {
+            None
+        }
+    }
+
+    /// Time to half amplitude (convergent) or to double amplitude (divergent), in units of tau, from the
+    /// dominant root: `ln 2 / |Re lambda|`. `None` for a neutral mode.
+    pub fn amplitude_time(&self) -> Option<AmplitudeTime<f64>> {
+        let re = self.dominant().re;
+        let t = std::f64::consts::LN_2 / re.abs();
+        if re < 0.0 {
+            Some(AmplitudeTime::Half(t))
+        } else if re > 0.0 {
+            Some(AmplitudeTime::Double(t))
+        } else {
+            None
+        }
+    }
+}
+
+/// The time for the amplitude to halve or to double.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AmplitudeTime<T> {
+    /// Convergent mode: time to half amplitude.
+    Half(T),
+    /// Divergent mode: time to double amplitude.
+    Double(T),
+}
+
+/// A mode's roots and the eigenvector of its dominant root (see [`Roots::dominant`]), normalized as the
+/// paper prints eigenvectors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeSolution {
+    /// The pair of roots.
+    pub roots: Roots,
+    /// The eigenvector of the dominant root, where the method gives one.
+    pub eigenvector: Option<Eigenvector>,
+}
+
+/// Dimensional characteristics of a mode, from its roots and the reference scales.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeCharacteristics {
+    /// The dominant eigenvalue in 1/s.
+    pub eigenvalue: PerSecond,
+    /// Period `2 pi / omega_d`; `None` when not oscillatory.
+    pub period: Option<Seconds>,
+    /// Damped angular frequency.
+    pub damped_frequency: PerSecondRate,
+    /// Undamped natural angular frequency.
+    pub undamped_frequency: PerSecondRate,
+    /// Damping ratio with its sign (see [`Roots::damping_ratio`]).
+    pub damping_ratio: Option<f64>,
+    /// Time to half or double amplitude.
+    pub amplitude_time: Option<AmplitudeTime<Seconds>>,
+    /// Complex pair or not.
+    pub oscillatory: bool,
+    /// Growing or not.
+    pub divergent: bool,
+}
+
+impl ModeCharacteristics {
+    /// Characteristics of `roots` in seconds through `scales`.
+    pub fn new(roots: &Roots, scales: &ReferenceScales) -> Self {
+        let damped = scales.rate_per_second(roots.damped_frequency());
+        Self {
+            eigenvalue: scales.per_second(PerTau(roots.dominant())),
+            period: roots
+                .oscillatory()
+                .map(|_| Seconds(2.0 * std::f64::consts::PI / damped.0)),
+            damped_frequency: damped,
+            undamped_frequency: scales.rate_per_second(roots.undamped_frequency()),
+            damping_ratio: roots.damping_ratio(),
+            amplitude_time: roots.amplitude_time().map(|t| match t {
+                AmplitudeTime::Half(t) => AmplitudeTime::Half(scales.seconds(t)),
+                AmplitudeTime::Double(t) => AmplitudeTime::Double(scales.seconds(t)),
+            }),
+            oscillatory: roots.is_oscillatory(),
+            divergent: roots.is_divergent(),
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Placeholder: the Python bindings are filled in by their own issue.

@@ -1,0 +1,1 @@
+//! Test and bench support for the phugoid workspace.
