@@ -1,1 +1,56 @@
-fn main() {}
+//! `phugoid`: the phugoid of a conventional airplane, exact and approximate (Phillips 2000).
+//!
+//! A thin shell over `phugoid-core`: argument parsing, file formats and reports; no numerics.
+
+mod analyze;
+mod batch;
+mod output;
+mod sweep;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// The phugoid of a conventional airplane: exact solution of the linearized longitudinal equations and the
+/// closed-form approximations of W. F. Phillips, "Phugoid Approximation for Conventional Airplanes" (2000).
+#[derive(Parser)]
+#[command(name = "phugoid", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Analyze one airplane: exact phugoid, every approximation with its error, ratios, damping split.
+    Analyze(analyze::Args),
+    /// Sweep inputs over a grid and write the phugoid of every method at every point.
+    Sweep(sweep::Args),
+    /// Evaluate every row of a CSV table of cases.
+    Batch(batch::Args),
+}
+
+/// A failure a user can act on: printed as one line on stderr, exit code 2.
+#[derive(Debug)]
+pub struct UserError(pub String);
+
+impl<E: std::fmt::Display> From<E> for UserError {
+    fn from(e: E) -> Self {
+        UserError(e.to_string())
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Analyze(args) => analyze::run(args),
+        Command::Sweep(args) => sweep::run(args),
+        Command::Batch(args) => batch::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(UserError(msg)) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(2)
+        }
+    }
+}

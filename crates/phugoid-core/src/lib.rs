@@ -22,12 +22,14 @@
 
 pub mod analysis;
 pub mod approx;
+pub mod atmosphere;
 pub mod case;
 pub mod damping;
 pub mod derivatives;
 pub mod error;
 pub mod exact;
 pub mod mode;
+pub mod spec;
 pub mod system;
 pub mod units;
 
@@ -40,5 +42,6 @@ pub use error::{Error, InputError};
 pub use exact::ExactSolution;
 pub use mode::{AmplitudeTime, ModeCharacteristics, ModeSolution, Roots};
 pub use num_complex::Complex64;
+pub use spec::{Air, CaseSpec, DimensionalSpec, LiftDrag};
 pub use system::Eigenvector;
 pub use units::{PerSecond, PerTau, ReferenceScales};
