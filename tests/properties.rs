@@ -60,15 +60,12 @@ proptest! {
     fn approximations_never_panic_and_are_finite_or_not_applicable(d in derivatives(), cdcl in 0.01..0.3f64) {
         let model = Model { derivatives: d, cd_over_cl: Some(cdcl), scales: None };
         for method in Method::ALL {
-            match estimate(method, &model) {
-                Ok(sol) => {
-                    prop_assert!(sol.roots.is_finite(), "{method}: {:?}", sol.roots);
-                    prop_assert_eq!(sol.roots.is_oscillatory(), sol.roots.dominant().im > 0.0);
-                    if let Some(v) = sol.eigenvector {
-                        prop_assert!(v.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
-                    }
+            if let Ok(sol) = estimate(method, &model) {
+                prop_assert!(sol.roots.is_finite(), "{method}: {:?}", sol.roots);
+                prop_assert_eq!(sol.roots.is_oscillatory(), sol.roots.dominant().im > 0.0);
+                if let Some(v) = sol.eigenvector {
+                    prop_assert!(v.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
                 }
-                Err(_) => {}
             }
         }
     }
