@@ -1,12 +1,134 @@
-//! `phugoid analyze` (to be written).
+//! `phugoid analyze [CASE.toml] [--format text|json] [--example mechanics|paper]`: one airplane, every
+//! method (exact phugoid and short period, each approximation with its error), the ratios Rs, Rd, Rp and
+//! the damping split.
 
-use crate::UserError;
+use crate::report::{self, sig, Source};
+use crate::{case_file, UserError};
+use phugoid_core::{Analysis, Case, CaseSpec, LiftDrag, Model};
+use std::path::PathBuf;
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// A report to read.
+    Text,
+    /// One JSON object (schema in the README).
+    Json,
+}
+
+/// A built-in example.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Example {
+    /// The Mechanics of Flight general-aviation airplane (dimensional data, SI), the default.
+    Mechanics,
+    /// The paper's printed derivatives (Results section) with its printed C_D/C_L, V0 and cbar.
+    Paper,
+}
 
 /// Arguments of `phugoid analyze`.
 #[derive(clap::Args)]
-pub struct Args {}
+#[command(
+    after_help = "Without CASE.toml the built-in Mechanics of Flight airplane is analysed. \
+A case file is TOML in SI units: either [derivatives] (rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q, \
+optional cd_over_cl, optional airspeed and chord), or [aircraft] (mass or weight, wing_area, chord, iyy), \
+[condition] (airspeed, density or altitude, optional gravity), [aero] (cl, cd, cl_alpha, cd_alpha, cm_alpha, \
+cm_q; or cd0, oswald, aspect_ratio in place of cd and cd_alpha, cl then optional: trimmed) and optional \
+[thrust] (thrust; dthrust_dv, angle, x_offset, z_offset default to 0). Bad input exits with code 2."
+)]
+pub struct Args {
+    /// The case file (TOML, SI units).
+    #[arg(value_name = "CASE.toml", conflicts_with = "example")]
+    pub case: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Analyse a built-in example instead of a file.
+    #[arg(long, value_enum)]
+    pub example: Option<Example>,
+}
+
+/// The model and its description for the report.
+pub fn load(
+    case: Option<&PathBuf>,
+    example: Option<Example>,
+) -> Result<(Model, Source), UserError> {
+    if let Some(path) = case {
+        let spec = case_file::read(path).map_err(UserError)?;
+        let name = path.display().to_string();
+        let model = spec
+            .model()
+            .map_err(|e| UserError(format!("{name}: {e}")))?;
+        return Ok((model, describe(&spec, name)));
+    }
+    match example.unwrap_or(Example::Mechanics) {
+        Example::Mechanics => {
+            let case = Case::mechanics_of_flight();
+            let model = case.model()?;
+            let spec = CaseSpec::Dimensional(phugoid_core::DimensionalSpec::from_case(&case));
+            Ok((
+                model,
+                describe(
+                    &spec,
+                    "built-in example: Mechanics of Flight general-aviation airplane (W = 2800 lbf, S = 185 ft^2, 180 ft/s, sea level)".into(),
+                ),
+            ))
+        }
+        Example::Paper => Ok((
+            Model::paper(),
+            Source {
+                title: "built-in example: the paper's printed derivatives (Phillips 2000, Results)"
+                    .into(),
+                details: vec![],
+            },
+        )),
+    }
+}
+
+/// The case's title and the lines that show what was resolved (density, trimmed C_L, polar drag).
+fn describe(spec: &CaseSpec, title: String) -> Source {
+    let mut details = Vec::new();
+    if let CaseSpec::Dimensional(d) = spec {
+        if let Ok(case) = d.case() {
+            let a = &case.airplane;
+            details.push(format!(
+                "m = {} kg, S = {} m^2, cbar = {} m, Iyy = {} kg m^2, rho = {} kg/m^3, g = {} m/s^2",
+                sig(a.mass.0, 5),
+                sig(a.wing_area.0, 5),
+                sig(a.chord.0, 5),
+                sig(a.iyy.0, 5),
+                sig(case.condition.density.0, 5),
+                sig(case.condition.gravity.0, 6)
+            ));
+            let how = match d.lift_drag {
+                LiftDrag::Given { .. } => "",
+                LiftDrag::Polar { cl: None, .. } => {
+                    " (C_L from trim, C_D and C_D,alpha from the drag polar)"
+                }
+                LiftDrag::Polar { cl: Some(_), .. } => " (C_D and C_D,alpha from the drag polar)",
+            };
+            let x = &case.aero;
+            details.push(format!(
+                "CL = {}, CD = {}, CL_alpha = {}, CD_alpha = {}, Cm_alpha = {}, Cm_q = {}{how}",
+                sig(x.cl, 4),
+                sig(x.cd, 4),
+                sig(x.cl_alpha, 4),
+                sig(x.cd_alpha, 4),
+                sig(x.cm_alpha, 4),
+                sig(x.cm_q, 4)
+            ));
+        }
+    }
+    Source { title, details }
+}
 
 /// Run `phugoid analyze`.
-pub fn run(_args: Args) -> Result<(), UserError> {
-    Err(UserError("phugoid analyze: not implemented yet".into()))
+pub fn run(args: Args) -> Result<(), UserError> {
+    let (model, source) = load(args.case.as_ref(), args.example)?;
+    let analysis = Analysis::new(&model)?;
+    let out = match args.format {
+        Format::Text => report::text(&analysis, &source),
+        Format::Json => report::json(&analysis, &source)? + "\n",
+    };
+    print!("{out}");
+    Ok(())
 }

@@ -4,7 +4,9 @@
 
 mod analyze;
 mod batch;
+mod case_file;
 mod output;
+mod report;
 mod sweep;
 
 use clap::{Parser, Subcommand};

@@ -1,0 +1,523 @@
+//! The reports of `phugoid analyze`: the text a flight-dynamics engineer reads at a glance, and the JSON
+//! object of issue 2. Both are built from a core [`Analysis`]; nothing here solves anything. The only
+//! arithmetic is presentation: relative errors of an approximation against the exact result and
+//! percentages of the damping split.
+
+use phugoid_core::mode::AmplitudeTime;
+use phugoid_core::{Analysis, Complex64, Derivatives, Eigenvector, Method, ModeSolution, Roots};
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
+use std::fmt::Write;
+
+/// Where the analysed model came from, for the report's title.
+pub struct Source {
+    /// One line naming the case.
+    pub title: String,
+    /// Extra lines (e.g. the resolved dimensional case: trimmed C_L, density from altitude).
+    pub details: Vec<String>,
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Formatting helpers (pure presentation).
+
+/// Decimals that show `digits` significant digits of the larger of `values`.
+fn decimals_for(values: &[f64], digits: i32) -> usize {
+    let m = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+    if m == 0.0 || !m.is_finite() {
+        return digits as usize;
+    }
+    (digits - 1 - m.log10().floor() as i32).clamp(0, 12) as usize
+}
+
+/// A number with `digits` significant digits (fixed notation in a readable range, exponent outside it).
+pub fn sig(x: f64, digits: i32) -> String {
+    if x == 0.0 {
+        // Also catches -0.0, which would print as "-0.000".
+        return "0".into();
+    }
+    if x != 0.0 && (x.abs() < 1e-4 || x.abs() >= 1e7) {
+        return format!("{:.*e}", (digits - 1) as usize, x);
+    }
+    format!("{:.*}", decimals_for(&[x], digits), x)
+}
+
+/// `re ± im i` with 4 significant digits of the larger part, both parts to the same decimals (as the paper
+/// prints its eigenvalues, e.g. `-0.000258 ± 0.003242i`).
+fn pair(z: Complex64) -> String {
+    let d = decimals_for(&[z.re, z.im], 4);
+    if z.im == 0.0 {
+        format!("{:.*}", d, z.re)
+    } else {
+        format!("{:.*} ± {:.*}i", d, z.re, d, z.im.abs())
+    }
+}
+
+/// The roots of a mode in words: `re ± im i` or `real: a, b`.
+fn roots_text(roots: &Roots, scale: f64) -> String {
+    match roots {
+        Roots::Oscillatory(l) => pair(l.0 * scale),
+        Roots::Real([a, b]) => {
+            let d = decimals_for(&[a * scale, b * scale], 4);
+            format!("real {:.*}, {:.*}", d, a * scale, d, b * scale)
+        }
+    }
+}
+
+/// Relative error `(a - e) / |e|` as a signed percentage, or `-` when the reference is zero.
+fn rel_percent(a: f64, e: f64) -> String {
+    if e == 0.0 || !e.is_finite() || !a.is_finite() {
+        "-".into()
+    } else {
+        format!("{:+.2}%", 100.0 * (a - e) / e.abs())
+    }
+}
+
+/// `|a - e| / |e|` of complex eigenvalues as a percentage.
+fn complex_rel_percent(a: Complex64, e: Complex64) -> String {
+    let n = e.norm();
+    if n == 0.0 {
+        "-".into()
+    } else {
+        format!("{:.3}%", 100.0 * (a - e).norm() / n)
+    }
+}
+
+fn stability_words(roots: &Roots) -> &'static str {
+    match (roots.is_oscillatory(), roots.is_divergent()) {
+        (true, false) => "oscillatory, convergent",
+        (true, true) => "oscillatory, DIVERGENT",
+        (false, false) => "NOT oscillatory (two real roots), convergent",
+        (false, true) => "NOT oscillatory (two real roots), DIVERGENT",
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Text report.
+
+/// Lines describing one mode (exact phugoid or short period): eigenvalue per tau and 1/s, period,
+/// damping ratio, time to half or double, and its class.
+fn mode_block(out: &mut String, analysis: &Analysis, mode: &ModeSolution) {
+    let _ = writeln!(
+        out,
+        "  eigenvalue      {}  per tau",
+        roots_text(&mode.roots, 1.0)
+    );
+    if let Some(s) = analysis.scales() {
+        let _ = writeln!(
+            out,
+            "                  {}  1/s",
+            roots_text(&mode.roots, s.rate_factor())
+        );
+    }
+    if let Some(c) = analysis.characteristics(mode) {
+        if let Some(p) = c.period {
+            let _ = writeln!(out, "  period          {} s", sig(p.0, 4));
+        }
+        let _ = writeln!(
+            out,
+            "  frequency       {} rad/s undamped, {} rad/s damped",
+            sig(c.undamped_frequency.0, 4),
+            sig(c.damped_frequency.0, 4)
+        );
+        match c.damping_ratio {
+            Some(z) => {
+                let _ = writeln!(out, "  damping ratio   {}", sig(z, 4));
+            }
+            None => {
+                let _ = writeln!(
+                    out,
+                    "  damping ratio   undefined (real roots of opposite sign)"
+                );
+            }
+        }
+        match c.amplitude_time {
+            Some(AmplitudeTime::Half(t)) => {
+                let _ = writeln!(out, "  time to half    {} s", sig(t.0, 4));
+            }
+            Some(AmplitudeTime::Double(t)) => {
+                let _ = writeln!(out, "  time to double  {} s", sig(t.0, 4));
+            }
+            None => {
+                let _ = writeln!(out, "  amplitude       neutral (zero real part)");
+            }
+        }
+    } else if let Some(z) = mode.roots.damping_ratio() {
+        let _ = writeln!(out, "  damping ratio   {}", sig(z, 4));
+    }
+    let _ = writeln!(out, "  {}", stability_words(&mode.roots));
+}
+
+/// The text report of one analysis.
+pub fn text(analysis: &Analysis, source: &Source) -> String {
+    let mut out = String::new();
+    let m = &analysis.model;
+    let _ = writeln!(out, "Phugoid analysis: {}", source.title);
+    for line in &source.details {
+        let _ = writeln!(out, "  {line}");
+    }
+    match m.scales {
+        Some(s) => {
+            let _ = writeln!(
+                out,
+                "  V0 = {} m/s, cbar = {} m; 1 tau = cbar/2V0 = {} s",
+                sig(s.airspeed.0, 5),
+                sig(s.chord.0, 4),
+                sig(s.seconds_per_tau(), 4)
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "  no airspeed and chord given: results per unit tau only"
+            );
+        }
+    }
+    match m.cd_over_cl {
+        Some(r) => {
+            let _ = writeln!(out, "  C_D/C_L = {}", sig(r, 4));
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "  C_D/C_L not given: classic (Eq. 11) and phillips_level (Eq. 38) do not apply"
+            );
+        }
+    }
+
+    let exact = &analysis.exact.phugoid;
+    let _ = writeln!(out, "\nExact phugoid (Eq. 1)");
+    mode_block(&mut out, analysis, exact);
+
+    // Approximations beside the exact result.
+    let _ = writeln!(out, "\nApproximations (error relative to exact)");
+    // Literal cells keep the header aligned with the row format below.
+    #[allow(clippy::write_literal)]
+    let _ = writeln!(
+        out,
+        "  {:<19} {:<26} {:>9} {:>9} {:>8} {:>9} {:>8}  {}",
+        "method", "eigenvalue per tau", "|err|", "period s", "err", "damping", "err", "equations"
+    );
+    let exact_period = analysis
+        .characteristics(exact)
+        .and_then(|c| c.period.map(|p| p.0));
+    let exact_zeta = exact.roots.damping_ratio();
+    for a in &analysis.approximations {
+        let name = a.method.name();
+        let eqs = a.method.equations();
+        match &a.result {
+            Err(why) => {
+                let _ = writeln!(out, "  {name:<19} n/a: {why}");
+            }
+            Ok(sol) => match sol.roots {
+                Roots::Real(_) => {
+                    let _ = writeln!(
+                        out,
+                        "  {name:<19} {:<26} {:>9} {:>9} {:>8} {:>9} {:>8}  {eqs}",
+                        format!("not oscillatory: {}", roots_text(&sol.roots, 1.0)),
+                        "-",
+                        "-",
+                        "-",
+                        "-",
+                        "-"
+                    );
+                }
+                Roots::Oscillatory(l) => {
+                    let err_l = match exact.roots {
+                        Roots::Oscillatory(e) => complex_rel_percent(l.0, e.0),
+                        Roots::Real(_) => "-".into(),
+                    };
+                    let period = analysis
+                        .characteristics(sol)
+                        .and_then(|c| c.period.map(|p| p.0));
+                    let (period_s, period_err) = match (period, exact_period) {
+                        (Some(p), Some(pe)) => (sig(p, 4), rel_percent(p, pe)),
+                        (Some(p), None) => (sig(p, 4), "-".into()),
+                        _ => ("-".into(), "-".into()),
+                    };
+                    let zeta = sol.roots.damping_ratio();
+                    let (z_s, z_err) = match (zeta, exact_zeta) {
+                        (Some(z), Some(ze)) => (sig(z, 3), rel_percent(z, ze)),
+                        (Some(z), None) => (sig(z, 3), "-".into()),
+                        _ => ("-".into(), "-".into()),
+                    };
+                    let _ = writeln!(
+                        out,
+                        "  {name:<19} {:<26} {:>9} {:>9} {:>8} {:>9} {:>8}  {eqs}",
+                        pair(l.0),
+                        err_l,
+                        period_s,
+                        period_err,
+                        z_s,
+                        z_err
+                    );
+                }
+            },
+        }
+    }
+
+    // Ratios and damping split.
+    let _ = writeln!(out);
+    match &analysis.ratios {
+        Ok(r) => {
+            let _ = writeln!(
+                out,
+                "Ratios (Eqs. 35-37)  Rs = {}  Rd = {}  Rp = {}",
+                sig(r.stability, 4),
+                sig(r.pitch_damping, 4),
+                sig(r.phase_divergence, 4)
+            );
+        }
+        Err(why) => {
+            let _ = writeln!(out, "Ratios (Eqs. 35-37)  n/a: {why}");
+        }
+    }
+    if let Ok(split) = &analysis.damping {
+        let form = if m.cd_over_cl.is_some() {
+            "Eq. (38) form"
+        } else {
+            "Eq. (34) form"
+        };
+        let total = split.total();
+        let pct = |x: f64| {
+            if total != 0.0 {
+                format!("{:>6.1}%", 100.0 * x / total)
+            } else {
+                String::new()
+            }
+        };
+        let per_s = analysis.damping_per_second();
+        let _ = writeln!(
+            out,
+            "Damping split, -Re(lambda) (Eqs. 40, 42, 47; {form}; positive damps)"
+        );
+        let rows = [
+            ("drag", split.drag, per_s.map(|d| d.drag.0)),
+            ("pitch", split.pitch, per_s.map(|d| d.pitch.0)),
+            ("phase", split.phase, per_s.map(|d| d.phase.0)),
+            ("total", total, per_s.map(|d| d.total().0)),
+        ];
+        for (label, tau, sec) in rows {
+            let sec = sec.map_or(String::new(), |v| format!("{:>12} 1/s", sig(v, 4)));
+            let _ = writeln!(
+                out,
+                "  {label:<6} {:>12} per tau {sec}  {}",
+                sig(tau, 4),
+                pct(tau)
+            );
+        }
+        let _ = writeln!(
+            out,
+            "  exact  {:>12} per tau",
+            sig(-exact.roots.dominant().re, 4)
+        );
+    }
+
+    let _ = writeln!(out, "\nShort period (Eq. 1)");
+    mode_block(&mut out, analysis, &analysis.exact.short_period);
+
+    let _ = writeln!(out, "\nDerivatives (Eq. 4, dimensionless)");
+    let d = m.derivatives.to_array();
+    let names = [
+        "Rx", "Rz", "RM", "Rg", "Rx,alpha", "Rz,alpha", "RM,alpha", "RM,q",
+    ];
+    for row in 0..2 {
+        let mut line = String::from(" ");
+        for k in 0..4 {
+            let i = row * 4 + k;
+            let _ = write!(line, " {:>8} = {:<12}", names[i], sig(d[i], 4));
+        }
+        let _ = writeln!(out, "{}", line.trim_end());
+    }
+    out
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// JSON report (issue 2 schema).
+
+type Pair = [f64; 2];
+
+fn c2(z: Complex64) -> Pair {
+    [z.re, z.im]
+}
+
+fn vector(v: &Eigenvector) -> Vec<Pair> {
+    v.iter().map(|z| c2(*z)).collect()
+}
+
+/// One mode in the JSON report.
+#[derive(Serialize)]
+pub struct JsonMode {
+    /// The paper's equations behind the method.
+    equations: &'static str,
+    /// Dimensionless dominant eigenvalue (upper half-plane when oscillatory).
+    eigenvalue: Pair,
+    /// Both roots (dimensionless); for a non-oscillatory mode these are the two real roots.
+    roots: [Pair; 2],
+    /// v, alpha, q, xi, zeta, theta, normalized as the paper prints; null where the method gives none.
+    eigenvector: Option<Vec<Pair>>,
+    oscillatory: bool,
+    divergent: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    eigenvalue_per_s: Option<Pair>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    period_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    damping_ratio: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time_to_half_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time_to_double_s: Option<f64>,
+}
+
+fn json_mode(analysis: &Analysis, method: Method, mode: &ModeSolution) -> JsonMode {
+    let c = analysis.characteristics(mode);
+    let [r1, r2] = mode.roots.both();
+    let (half, double) = match c.and_then(|c| c.amplitude_time) {
+        Some(AmplitudeTime::Half(t)) => (Some(t.0), None),
+        Some(AmplitudeTime::Double(t)) => (None, Some(t.0)),
+        None => (None, None),
+    };
+    JsonMode {
+        equations: method.equations(),
+        eigenvalue: c2(mode.roots.dominant()),
+        roots: [c2(r1), c2(r2)],
+        eigenvector: mode.eigenvector.as_ref().map(vector),
+        oscillatory: mode.roots.is_oscillatory(),
+        divergent: mode.roots.is_divergent(),
+        eigenvalue_per_s: c.map(|c| c2(c.eigenvalue.0)),
+        period_s: c.and_then(|c| c.period.map(|p| p.0)),
+        // Without scales the damping ratio is still defined (it is dimensionless).
+        damping_ratio: mode.roots.damping_ratio(),
+        time_to_half_s: half,
+        time_to_double_s: double,
+    }
+}
+
+/// `modes`, keyed by method name in the order of [`Method::ALL`]; methods that do not apply are absent.
+struct Modes(Vec<(&'static str, JsonMode)>);
+
+impl Serialize for Modes {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
+
+#[derive(Serialize)]
+struct JsonRatios {
+    stability: f64,
+    pitch_damping: f64,
+    phase_divergence: f64,
+}
+
+#[derive(Serialize)]
+struct JsonDamping {
+    drag: f64,
+    pitch: f64,
+    phase: f64,
+    total: f64,
+}
+
+#[derive(Serialize)]
+struct JsonScales {
+    airspeed_m_s: f64,
+    chord_m: f64,
+}
+
+#[derive(Serialize)]
+struct JsonReport<'a> {
+    case: &'a str,
+    derivatives: &'a Derivatives,
+    cd_over_cl: Option<f64>,
+    scales: Option<JsonScales>,
+    ratios: Option<JsonRatios>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    damping_per_s: Option<JsonDamping>,
+    /// Damping split per unit tau (always known when the ratios are).
+    damping_per_tau: Option<JsonDamping>,
+    modes: Modes,
+    short_period: JsonMode,
+    /// Why each absent method does not apply.
+    not_applicable: std::collections::BTreeMap<&'static str, String>,
+}
+
+/// The JSON report of one analysis (pretty-printed).
+pub fn json(analysis: &Analysis, source: &Source) -> Result<String, serde_json::Error> {
+    let m = &analysis.model;
+    let mut modes = vec![(
+        Method::Exact.name(),
+        json_mode(analysis, Method::Exact, &analysis.exact.phugoid),
+    )];
+    let mut not_applicable = std::collections::BTreeMap::new();
+    for a in &analysis.approximations {
+        match &a.result {
+            Ok(sol) => modes.push((a.method.name(), json_mode(analysis, a.method, sol))),
+            Err(why) => {
+                not_applicable.insert(a.method.name(), why.to_string());
+            }
+        }
+    }
+    let report = JsonReport {
+        case: &source.title,
+        derivatives: &m.derivatives,
+        cd_over_cl: m.cd_over_cl,
+        scales: m.scales.map(|s| JsonScales {
+            airspeed_m_s: s.airspeed.0,
+            chord_m: s.chord.0,
+        }),
+        ratios: analysis.ratios.ok().map(|r| JsonRatios {
+            stability: r.stability,
+            pitch_damping: r.pitch_damping,
+            phase_divergence: r.phase_divergence,
+        }),
+        damping_per_s: analysis.damping_per_second().map(|d| JsonDamping {
+            drag: d.drag.0,
+            pitch: d.pitch.0,
+            phase: d.phase.0,
+            total: d.total().0,
+        }),
+        damping_per_tau: analysis.damping.ok().map(|d| JsonDamping {
+            drag: d.drag,
+            pitch: d.pitch,
+            phase: d.phase,
+            total: d.total(),
+        }),
+        modes: Modes(modes),
+        short_period: json_mode(analysis, Method::Exact, &analysis.exact.short_period),
+        not_applicable,
+    };
+    serde_json::to_string_pretty(&report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pair_prints_like_the_paper() {
+        assert_eq!(
+            pair(Complex64::new(-0.000258, 0.003242)),
+            "-0.000258 ± 0.003242i"
+        );
+    }
+
+    #[test]
+    fn sig_digits() {
+        assert_eq!(sig(30.1849, 4), "30.18");
+        assert_eq!(sig(0.07934, 3), "0.0793");
+        assert_eq!(sig(1.5e-6, 3), "1.50e-6");
+    }
+
+    #[test]
+    fn relative_errors() {
+        assert_eq!(rel_percent(1.1, 1.0), "+10.00%");
+        assert_eq!(rel_percent(0.9, -1.0), "+190.00%");
+        assert_eq!(
+            complex_rel_percent(Complex64::new(0.0, 1.01), Complex64::new(0.0, 1.0)),
+            "1.000%"
+        );
+    }
+}
