@@ -214,3 +214,26 @@ fn drag_polar_forms_equal_the_derivative_split() {
         }
     }
 }
+
+/// Eq. (43) reduces to C_L - C_D,alpha at zero angle, and with C_D,alpha of Eq. (44) to Eq. (45).
+#[test]
+fn eqs_43_to_45() {
+    let polar = DragPolar {
+        cd0: 0.02,
+        oswald: 0.75,
+        aspect_ratio: 7.5,
+    };
+    let (cl, cl_alpha) = (0.6, 5.1);
+    let cd = polar.cd(cl);
+    let cd_alpha = polar.cd_alpha(cl, cl_alpha);
+    let pi = std::f64::consts::PI;
+    assert!((cd_alpha - 2.0 * cl_alpha * cl / (pi * 0.75 * 7.5)).abs() < 1e-15);
+    let at_zero = damping::cx_alpha(cl, cd, cl_alpha, cd_alpha, 0.0);
+    assert!((at_zero - (cl - cd_alpha)).abs() < 1e-15);
+    assert!((damping::cx_alpha_polar(cl, cl_alpha, &polar) - at_zero).abs() < 1e-14);
+    // At 5 degrees the neglected terms are C_L,alpha sin(alpha) ~ 0.44: Eq. (43) is small-angle only.
+    let alpha = 5f64.to_radians();
+    let expected =
+        cl * alpha.cos() + cl_alpha * alpha.sin() + cd * alpha.sin() - cd_alpha * alpha.cos();
+    assert!((damping::cx_alpha(cl, cd, cl_alpha, cd_alpha, alpha) - expected).abs() < 1e-15);
+}

@@ -106,6 +106,19 @@ impl DampingSplit<PerSecondRate> {
     }
 }
 
+/// `C_x,alpha = C_L cos(alpha) + C_L,alpha sin(alpha) + C_D sin(alpha) - C_D,alpha cos(alpha)`, Eq. (43), at
+/// angle of attack `alpha` (rad); Eq. (4) uses its small-angle form `C_L - C_D,alpha`.
+pub fn cx_alpha(cl: f64, cd: f64, cl_alpha: f64, cd_alpha: f64, alpha: f64) -> f64 {
+    let (sin, cos) = alpha.sin_cos();
+    cl * cos + cl_alpha * sin + cd * sin - cd_alpha * cos
+}
+
+/// `C_x,alpha = C_L (1 - 2 C_L,alpha / (pi e R_A))`, Eq. (45): Eq. (43) at small angle with C_D,alpha from
+/// the polar, Eq. (44).
+pub fn cx_alpha_polar(cl: f64, cl_alpha: f64, polar: &DragPolar) -> f64 {
+    cl * (1.0 - 2.0 * cl_alpha * polar.induced_factor())
+}
+
 /// The damping split in the dimensional forms of the Discussion, for an airplane in trimmed level flight
 /// with a parabolic drag polar: C_L = m g / (q A_w), Eq. (41) for drag, Eqs. (44)-(46) for pitch and
 /// Eq. (47) for phase damping.
