@@ -23,6 +23,7 @@
 pub mod analysis;
 pub mod approx;
 pub mod atmosphere;
+pub mod batch;
 pub mod case;
 pub mod damping;
 pub mod derivatives;
@@ -30,6 +31,7 @@ pub mod error;
 pub mod exact;
 pub mod mode;
 pub mod spec;
+pub mod sweep;
 pub mod system;
 pub mod units;
 
@@ -43,5 +45,6 @@ pub use exact::ExactSolution;
 pub use mode::{AmplitudeTime, ModeCharacteristics, ModeSolution, Roots};
 pub use num_complex::Complex64;
 pub use spec::{Air, CaseSpec, DimensionalSpec, LiftDrag};
+pub use sweep::{Axis, Parameter, Sweep, SweepError, SweepSpec, SweepTable};
 pub use system::Eigenvector;
 pub use units::{PerSecond, PerTau, ReferenceScales};

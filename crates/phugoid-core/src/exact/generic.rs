@@ -1,4 +1,5 @@
-//! The exact solution of Eq. (1): all six eigenvalues, the phugoid and short-period pairs, their eigenvectors.
+//! The generic exact solution of Eq. (1): all six eigenvalues, the phugoid and short-period pairs, their
+//! eigenvectors.
 //!
 //! This is the generic path: nalgebra's real Schur decomposition of the 6x6 matrix for the eigenvalues and
 //! the null space of `A - lambda I` (complex SVD) for each eigenvector. It makes no use of the structure of
@@ -12,24 +13,13 @@
 //! - one complex pair and two real roots: the real roots form the other pair;
 //! - four real roots: the two of smallest magnitude form the phugoid.
 
+use super::ExactSolution;
 use crate::error::{Error, InputError};
 use crate::mode::{ModeSolution, Roots};
 use crate::system::{normalize, system_matrix, Eigenvector};
 use crate::Derivatives;
 use nalgebra::{Matrix6, Schur};
 use num_complex::Complex64;
-
-/// The exact solution of Eq. (1).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExactSolution {
-    /// All six eigenvalues per unit tau: `[rigid, rigid, phugoid pair, short-period pair]` with each pair
-    /// ordered as [`Roots::both`] gives it.
-    pub eigenvalues: [Complex64; 6],
-    /// The phugoid pair and its eigenvector.
-    pub phugoid: ModeSolution,
-    /// The short-period pair and its eigenvector.
-    pub short_period: ModeSolution,
-}
 
 /// Maximum QR sweeps of the Schur decomposition; far above what a 6x6 needs, a bound for pathological input.
 const MAX_SCHUR_ITERATIONS: usize = 10_000;
@@ -103,7 +93,8 @@ pub fn null_vector(a: &Matrix6<f64>, lambda: Complex64) -> Option<Eigenvector> {
     normalize(&v)
 }
 
-/// The exact solution of Eq. (1) by the generic path.
+/// The exact solution of Eq. (1) by the generic path (the reference and the fallback of
+/// [`super::solve`]).
 pub fn solve(d: &Derivatives) -> Result<ExactSolution, Error> {
     d.validate()?;
     let ev = eigenvalues(d)?;

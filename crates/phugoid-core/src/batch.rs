@@ -1,0 +1,596 @@
+//! Batch evaluation over structure-of-arrays inputs: one slice per derivative, one slice per output.
+//!
+//! This is the entry point of the sweep engine, the CLI's `batch` command and the Python functions. Points
+//! are independent: the inputs are cut into chunks, chunks run on rayon's pool, and within a chunk the
+//! structured exact solver ([`crate::exact::structured`]) runs as straight-line `f64` code over the chunk
+//! (a loop the compiler can vectorize), then any point it does not cover is solved again by the generic path.
+//! Results do not depend on the number of threads or on the chunk size: every point is computed by the same
+//! code from its own inputs.
+//!
+//! # Outputs and the NaN convention
+//! Each mode is written as its dominant root (see [`crate::Roots::dominant`]): `re`, `im` per unit tau, with
+//! `im > 0` for an oscillatory pair (the other root is the conjugate) and `im = 0` for a pair of real roots
+//! (`re` is then the larger root). A per-point [`status`] code says which:
+//!
+//! | code | name | `re`, `im` | vector |
+//! |---|---|---|---|
+//! | 0 | [`status::OSCILLATORY`] | upper root of the pair | its eigenvector |
+//! | 1 | [`status::REAL`] | larger real root, `im = 0` | its eigenvector (exact; NaN for approximations) |
+//! | 2 | [`status::NOT_APPLICABLE`] | NaN: the approximation does not apply | NaN |
+//! | 3 | [`status::INVALID_INPUT`] | NaN: a derivative is not finite or `rg <= 0` | NaN |
+//! | 4 | [`status::SOLVER_FAILED`] | NaN: the generic eigen-solver did not converge | NaN |
+//!
+//! A NaN in an output therefore always has its reason in `status`. Eigenvectors are normalized as the paper
+//! prints them (unit 2-norm, Δζ real and positive), six complex values per point in the order
+//! `(v, alpha, q, xi, zeta, theta)`, point after point.
+
+use crate::approx::{self, Method};
+use crate::error::InputError;
+use crate::exact::{self, structured, Fallback};
+use crate::mode::{ModeSolution, Roots};
+use crate::system::Eigenvector;
+use crate::{Derivatives, Model};
+use num_complex::Complex64;
+use rayon::prelude::*;
+
+/// Per-point status codes (see the module documentation).
+pub mod status {
+    /// An oscillatory pair: `re + i im` with `im > 0` and its conjugate.
+    pub const OSCILLATORY: u8 = 0;
+    /// Two real roots: `re` is the larger, `im = 0`.
+    pub const REAL: u8 = 1;
+    /// The approximation does not apply to this point (outputs NaN).
+    pub const NOT_APPLICABLE: u8 = 2;
+    /// A derivative is not finite, or `rg <= 0` (outputs NaN).
+    pub const INVALID_INPUT: u8 = 3;
+    /// The generic eigen-solver did not converge (outputs NaN).
+    pub const SOLVER_FAILED: u8 = 4;
+
+    /// The name of a code, as used in CSV/JSON outputs and Python.
+    pub fn name(code: u8) -> &'static str {
+        match code {
+            OSCILLATORY => "oscillatory",
+            REAL => "real",
+            NOT_APPLICABLE => "not_applicable",
+            INVALID_INPUT => "invalid_input",
+            SOLVER_FAILED => "solver_failed",
+            _ => "unknown",
+        }
+    }
+}
+
+/// The eight derivatives of Eq. (1) as columns of equal length (structure of arrays).
+#[derive(Debug, Clone, Copy)]
+pub struct DerivativeColumns<'a> {
+    /// R_x.
+    pub rx: &'a [f64],
+    /// R_z.
+    pub rz: &'a [f64],
+    /// R_M.
+    pub rm: &'a [f64],
+    /// R_g.
+    pub rg: &'a [f64],
+    /// R_x,alpha.
+    pub rx_alpha: &'a [f64],
+    /// R_z,alpha.
+    pub rz_alpha: &'a [f64],
+    /// R_M,alpha.
+    pub rm_alpha: &'a [f64],
+    /// R_M,q.
+    pub rm_q: &'a [f64],
+}
+
+impl<'a> DerivativeColumns<'a> {
+    /// Columns in the order of [`Derivatives::NAMES`], checked to have equal lengths.
+    pub fn new(columns: [&'a [f64]; 8]) -> Result<Self, InputError> {
+        let n = columns[0].len();
+        for (name, c) in Derivatives::NAMES.iter().zip(columns) {
+            if c.len() != n {
+                return Err(InputError::new(
+                    format!("derivatives.{name} (length)"),
+                    c.len() as f64,
+                    "the same length as derivatives.rx",
+                ));
+            }
+        }
+        let [rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = columns;
+        Ok(Self {
+            rx,
+            rz,
+            rm,
+            rg,
+            rx_alpha,
+            rz_alpha,
+            rm_alpha,
+            rm_q,
+        })
+    }
+
+    /// The columns in the order of [`Derivatives::NAMES`].
+    pub fn columns(&self) -> [&'a [f64]; 8] {
+        [
+            self.rx,
+            self.rz,
+            self.rm,
+            self.rg,
+            self.rx_alpha,
+            self.rz_alpha,
+            self.rm_alpha,
+            self.rm_q,
+        ]
+    }
+
+    /// Number of points (the length of `rx`; [`DerivativeColumns::new`] checks the others).
+    pub fn len(&self) -> usize {
+        self.rx.len()
+    }
+
+    /// True when there are no points.
+    pub fn is_empty(&self) -> bool {
+        self.rx.is_empty()
+    }
+
+    /// The derivatives of point `i` as an array in the order of [`Derivatives::NAMES`].
+    #[inline(always)]
+    fn array(&self, i: usize) -> [f64; 8] {
+        [
+            self.rx[i],
+            self.rz[i],
+            self.rm[i],
+            self.rg[i],
+            self.rx_alpha[i],
+            self.rz_alpha[i],
+            self.rm_alpha[i],
+            self.rm_q[i],
+        ]
+    }
+
+    /// The derivatives of point `i`. Panics if `i >= len()`.
+    pub fn get(&self, i: usize) -> Derivatives {
+        Derivatives::from_array(self.array(i))
+    }
+
+    fn check_uniform(&self) -> Result<(), InputError> {
+        Self::new(self.columns()).map(|_| ())
+    }
+
+    fn range(&self, start: usize, end: usize) -> Self {
+        let c = self.columns().map(|c| &c[start..end]);
+        let [rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = c;
+        Self {
+            rx,
+            rz,
+            rm,
+            rg,
+            rx_alpha,
+            rz_alpha,
+            rm_alpha,
+            rm_q,
+        }
+    }
+}
+
+/// Where one mode's results go: slices of the same length as the inputs (the vector: six times it).
+#[derive(Debug)]
+pub struct ModeOutput<'a> {
+    /// Real part of the dominant root, per unit tau.
+    pub re: &'a mut [f64],
+    /// Imaginary part of the dominant root (`> 0` oscillatory, `0` real pair), per unit tau.
+    pub im: &'a mut [f64],
+    /// A [`status`] code per point.
+    pub status: &'a mut [u8],
+    /// Optionally the normalized eigenvector of the dominant root, 6 values per point.
+    pub vector: Option<&'a mut [Complex64]>,
+}
+
+impl<'a> ModeOutput<'a> {
+    fn check(&self, n: usize, what: &str) -> Result<(), InputError> {
+        let lengths = [
+            ("re", self.re.len(), n),
+            ("im", self.im.len(), n),
+            ("status", self.status.len(), n),
+            (
+                "vector",
+                self.vector.as_ref().map_or(6 * n, |v| v.len()),
+                6 * n,
+            ),
+        ];
+        for (name, len, expected) in lengths {
+            if len != expected {
+                return Err(InputError::new(
+                    format!("{what}.{name} (length)"),
+                    len as f64,
+                    "the number of points (six per point for vector)",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Cut into consecutive pieces of `chunk` points.
+    fn split(self, chunk: usize) -> Vec<ModeOutput<'a>> {
+        let mut out = Vec::with_capacity(self.re.len().div_ceil(chunk.max(1)));
+        let (mut re, mut im, mut st, mut vec) = (self.re, self.im, self.status, self.vector);
+        while !re.is_empty() {
+            let k = chunk.min(re.len());
+            let (re_head, re_tail) = re.split_at_mut(k);
+            let (im_head, im_tail) = im.split_at_mut(k);
+            let (st_head, st_tail) = st.split_at_mut(k);
+            let (v_head, v_tail) = match vec {
+                Some(v) => {
+                    let (h, t) = v.split_at_mut(6 * k);
+                    (Some(h), Some(t))
+                }
+                None => (None, None),
+            };
+            out.push(ModeOutput {
+                re: re_head,
+                im: im_head,
+                status: st_head,
+                vector: v_head,
+            });
+            (re, im, st, vec) = (re_tail, im_tail, st_tail, v_tail);
+        }
+        out
+    }
+
+    fn write_nan(&mut self, i: usize, code: u8) {
+        self.re[i] = f64::NAN;
+        self.im[i] = f64::NAN;
+        self.status[i] = code;
+        if let Some(v) = self.vector.as_deref_mut() {
+            v[6 * i..6 * i + 6].fill(Complex64::new(f64::NAN, f64::NAN));
+        }
+    }
+
+    fn write_mode(&mut self, i: usize, mode: &ModeSolution) {
+        let l = mode.roots.dominant();
+        self.re[i] = l.re;
+        self.im[i] = l.im;
+        self.status[i] = match mode.roots {
+            Roots::Oscillatory(_) => status::OSCILLATORY,
+            Roots::Real(_) => status::REAL,
+        };
+        if let Some(v) = self.vector.as_deref_mut() {
+            write_vector(&mut v[6 * i..6 * i + 6], mode.eigenvector.as_ref());
+        }
+    }
+}
+
+fn write_vector(dst: &mut [Complex64], v: Option<&Eigenvector>) {
+    match v {
+        Some(v) => dst.copy_from_slice(v.as_slice()),
+        None => dst.fill(Complex64::new(f64::NAN, f64::NAN)),
+    }
+}
+
+/// How a batch runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BatchOptions {
+    /// Worker threads: `None` uses rayon's global pool (all cores, or `RAYON_NUM_THREADS`); `Some(1)` runs on
+    /// the calling thread; `Some(n)` a pool of `n` threads built for this call.
+    pub threads: Option<usize>,
+    /// Points per chunk (the unit of parallel work). Results do not depend on it.
+    pub chunk_size: usize,
+}
+
+impl Default for BatchOptions {
+    fn default() -> Self {
+        Self {
+            threads: None,
+            chunk_size: 4096,
+        }
+    }
+}
+
+impl BatchOptions {
+    /// Single-threaded, on the calling thread.
+    pub fn single_thread() -> Self {
+        Self {
+            threads: Some(1),
+            ..Self::default()
+        }
+    }
+}
+
+/// Counts over a batch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BatchStats {
+    /// Points evaluated.
+    pub points: usize,
+    /// Points per [`status`] code (index = code).
+    pub by_status: [usize; 5],
+    /// Points the structured solver handed to the generic one (exact methods only), all reasons.
+    pub fallbacks: usize,
+    /// Fallbacks per [`Fallback`] reason (index = code - 1).
+    pub fallback_reasons: [usize; 6],
+}
+
+impl BatchStats {
+    fn merge(mut self, other: Self) -> Self {
+        self.points += other.points;
+        self.fallbacks += other.fallbacks;
+        for (a, b) in self.by_status.iter_mut().zip(other.by_status) {
+            *a += b;
+        }
+        for (a, b) in self.fallback_reasons.iter_mut().zip(other.fallback_reasons) {
+            *a += b;
+        }
+        self
+    }
+
+    /// Fraction of points solved by the generic fallback.
+    pub fn fallback_rate(&self) -> f64 {
+        if self.points == 0 {
+            0.0
+        } else {
+            self.fallbacks as f64 / self.points as f64
+        }
+    }
+
+    fn count_status(&mut self, out: &ModeOutput) {
+        for &s in out.status.iter() {
+            if let Some(c) = self.by_status.get_mut(usize::from(s)) {
+                *c += 1;
+            }
+        }
+    }
+}
+
+/// The exact phugoid of every point: structured solver, generic fallback. See the module documentation for
+/// the outputs; `stats.fallbacks` counts the points the generic path solved.
+///
+/// Errors only for slices of unequal lengths (naming the slice); per-point problems are statuses.
+pub fn exact_phugoid(
+    cols: &DerivativeColumns,
+    out: ModeOutput,
+    options: &BatchOptions,
+) -> Result<BatchStats, InputError> {
+    exact_modes(cols, out, None, options)
+}
+
+/// The exact phugoid and, optionally, short period of every point (see [`exact_phugoid`]).
+pub fn exact_modes(
+    cols: &DerivativeColumns,
+    phugoid: ModeOutput,
+    short_period: Option<ModeOutput>,
+    options: &BatchOptions,
+) -> Result<BatchStats, InputError> {
+    cols.check_uniform()?;
+    let n = cols.len();
+    phugoid.check(n, "phugoid")?;
+    if let Some(sp) = &short_period {
+        sp.check(n, "short_period")?;
+    }
+    let chunk = options.chunk_size.max(1);
+    let ph_chunks = phugoid.split(chunk);
+    let sp_chunks: Vec<Option<ModeOutput>> = match short_period {
+        Some(sp) => sp.split(chunk).into_iter().map(Some).collect(),
+        None => (0..ph_chunks.len()).map(|_| None).collect(),
+    };
+    let jobs: Vec<(usize, ModeOutput, Option<ModeOutput>)> = ph_chunks
+        .into_iter()
+        .zip(sp_chunks)
+        .enumerate()
+        .map(|(k, (p, s))| (k * chunk, p, s))
+        .collect();
+    let work = |(start, mut ph, mut sp): (usize, ModeOutput, Option<ModeOutput>)| {
+        let end = start + ph.re.len();
+        exact_chunk(&cols.range(start, end), &mut ph, sp.as_mut())
+    };
+    Ok(parallel(jobs, options, work))
+}
+
+/// Map `work` over `jobs` on the pool `options` asks for, summing the stats.
+fn parallel<J, F>(jobs: Vec<J>, options: &BatchOptions, work: F) -> BatchStats
+where
+    J: Send,
+    F: Fn(J) -> BatchStats + Sync + Send,
+{
+    let par = |jobs: Vec<J>| {
+        jobs.into_par_iter()
+            .map(&work)
+            .reduce(BatchStats::default, BatchStats::merge)
+    };
+    match options.threads {
+        Some(1) => jobs
+            .into_iter()
+            .map(&work)
+            .fold(BatchStats::default(), BatchStats::merge),
+        Some(t) => match rayon::ThreadPoolBuilder::new().num_threads(t).build() {
+            Ok(pool) => pool.install(|| par(jobs)),
+            // No pool (e.g. threads cannot be spawned here): the global one gives the same results.
+            Err(_) => par(jobs),
+        },
+        None => par(jobs),
+    }
+}
+
+/// One chunk of [`exact_modes`]: the straight-line structured pass, then the generic path where needed.
+// Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
+#[allow(clippy::needless_range_loop)]
+fn exact_chunk(
+    cols: &DerivativeColumns,
+    ph: &mut ModeOutput,
+    mut sp: Option<&mut ModeOutput>,
+) -> BatchStats {
+    let n = cols.len();
+    let mut reason = vec![0u8; n];
+    // Pass 1: roots, branch-free, over the whole chunk.
+    if let Some(sp) = sp.as_deref_mut() {
+        for i in 0..n {
+            let k = structured::kernel::<true>(&cols.array(i));
+            ph.re[i] = k.ph_re;
+            ph.im[i] = k.ph_im;
+            let real = k.sp_im == 0.0;
+            // The dominant real root is the larger one.
+            sp.re[i] = if real { k.sp_re.max(k.sp_re2) } else { k.sp_re };
+            sp.im[i] = k.sp_im;
+            sp.status[i] = if real {
+                status::REAL
+            } else {
+                status::OSCILLATORY
+            };
+            reason[i] = k.reason;
+        }
+    } else {
+        for i in 0..n {
+            let k = structured::kernel::<false>(&cols.array(i));
+            ph.re[i] = k.ph_re;
+            ph.im[i] = k.ph_im;
+            reason[i] = k.reason;
+        }
+    }
+    ph.status.fill(status::OSCILLATORY);
+    // Pass 2: closed-form eigenvectors.
+    if let Some(v) = ph.vector.as_deref_mut() {
+        vectors(cols, ph.re, ph.im, v, &mut reason);
+    }
+    if let Some(sp) = sp.as_deref_mut() {
+        if let Some(v) = sp.vector.as_deref_mut() {
+            vectors(cols, sp.re, sp.im, v, &mut reason);
+        }
+    }
+    // Pass 3: the generic path where the structured one did not apply.
+    let mut stats = BatchStats {
+        points: n,
+        ..BatchStats::default()
+    };
+    for i in 0..n {
+        let Some(why) = Fallback::from_code(reason[i]) else {
+            continue;
+        };
+        let d = cols.get(i);
+        if d.validate().is_err() {
+            ph.write_nan(i, status::INVALID_INPUT);
+            if let Some(sp) = sp.as_deref_mut() {
+                sp.write_nan(i, status::INVALID_INPUT);
+            }
+            continue;
+        }
+        stats.fallbacks += 1;
+        stats.fallback_reasons[usize::from(why.code() - 1)] += 1;
+        match exact::solve_generic(&d) {
+            Ok(s) => {
+                ph.write_mode(i, &s.phugoid);
+                if let Some(sp) = sp.as_deref_mut() {
+                    sp.write_mode(i, &s.short_period);
+                }
+            }
+            Err(e) => {
+                let code = match e {
+                    crate::Error::Input(_) => status::INVALID_INPUT,
+                    crate::Error::NoConvergence { .. } => status::SOLVER_FAILED,
+                };
+                ph.write_nan(i, code);
+                if let Some(sp) = sp.as_deref_mut() {
+                    sp.write_nan(i, code);
+                }
+            }
+        }
+    }
+    stats.count_status(ph);
+    stats
+}
+
+/// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk; marks
+/// [`Fallback::DegenerateVector`] where the formula cancels (unless another reason is already set).
+fn vectors(
+    cols: &DerivativeColumns,
+    re: &[f64],
+    im: &[f64],
+    out: &mut [Complex64],
+    reason: &mut [u8],
+) {
+    for i in 0..re.len() {
+        let x = cols.array(i);
+        let (w, sound) = structured::raw_vector(&x, re[i], im[i]);
+        // Paper normalization inline (unit 2-norm, zeta real positive); where zeta is (nearly) zero the
+        // shared `normalize` picks the anchor instead.
+        let norm2: f64 = w.iter().map(|c| c * c).sum();
+        let (zr, zi) = (w[8], w[9]);
+        let zeta = (zr * zr + zi * zi).sqrt();
+        let norm = norm2.sqrt();
+        let dst = &mut out[6 * i..6 * i + 6];
+        if zeta > 1e-12 * norm {
+            // Multiply by conj(zeta) / (|zeta| |w|).
+            let f = 1.0 / (zeta * norm);
+            let (pr, pi) = (zr * f, -zi * f);
+            for (k, c) in dst.iter_mut().enumerate() {
+                let (a, b) = (w[2 * k], w[2 * k + 1]);
+                *c = Complex64::new(a * pr - b * pi, a * pi + b * pr);
+            }
+            dst[4].im = 0.0;
+        } else {
+            let v = Eigenvector::from_fn(|k, _| Complex64::new(w[2 * k], w[2 * k + 1]));
+            write_vector(dst, crate::system::normalize(&v).as_ref());
+        }
+        let ok = sound && norm.is_finite();
+        if reason[i] == 0 && !ok {
+            reason[i] = Fallback::DegenerateVector.code();
+        }
+    }
+}
+
+/// The phugoid of every point by `method`; `cd_over_cl` (one value per point) is needed by
+/// `classic` and `phillips_level` (without it their points are [`status::NOT_APPLICABLE`]).
+/// `Method::Exact` is [`exact_phugoid`].
+pub fn approx_phugoid(
+    method: Method,
+    cols: &DerivativeColumns,
+    cd_over_cl: Option<&[f64]>,
+    out: ModeOutput,
+    options: &BatchOptions,
+) -> Result<BatchStats, InputError> {
+    if method == Method::Exact {
+        return exact_phugoid(cols, out, options);
+    }
+    cols.check_uniform()?;
+    let n = cols.len();
+    out.check(n, "phugoid")?;
+    if let Some(r) = cd_over_cl {
+        if r.len() != n {
+            return Err(InputError::new(
+                "derivatives.cd_over_cl (length)",
+                r.len() as f64,
+                "the same length as derivatives.rx",
+            ));
+        }
+    }
+    let chunk = options.chunk_size.max(1);
+    let jobs: Vec<(usize, ModeOutput)> = out
+        .split(chunk)
+        .into_iter()
+        .enumerate()
+        .map(|(k, o)| (k * chunk, o))
+        .collect();
+    let work = |(start, mut o): (usize, ModeOutput)| {
+        let mut stats = BatchStats {
+            points: o.re.len(),
+            ..BatchStats::default()
+        };
+        for i in 0..o.re.len() {
+            let d = cols.get(start + i);
+            if d.validate().is_err() {
+                o.write_nan(i, status::INVALID_INPUT);
+                continue;
+            }
+            let model = Model {
+                derivatives: d,
+                cd_over_cl: cd_over_cl.map(|r| r[start + i]),
+                scales: None,
+            };
+            if model.cd_over_cl.is_some_and(|r| !r.is_finite()) {
+                o.write_nan(i, status::INVALID_INPUT);
+                continue;
+            }
+            match approx::estimate(method, &model) {
+                Ok(m) => o.write_mode(i, &m),
+                Err(_) => o.write_nan(i, status::NOT_APPLICABLE),
+            }
+        }
+        stats.count_status(&o);
+        stats
+    };
+    Ok(parallel(jobs, options, work))
+}
