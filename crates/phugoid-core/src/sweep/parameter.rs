@@ -1,0 +1,523 @@
+//! The sweepable inputs of a case, by the names used in case files, the CLI, CSV headers and Python.
+//!
+//! # How a parameter is applied to a point
+//!
+//! A point of a sweep starts from the base [`CaseSpec`] and sets every swept parameter to its value at the
+//! point. The order never depends on the order of the axes:
+//!
+//! 1. *Dimensional* parameters (every parameter whose [`Parameter::is_derivative`] is false, except
+//!    `cd_over_cl`) are written into the [`DimensionalSpec`], in the order of [`Parameter::ALL`] (so
+//!    `gravity` is set before `weight`, and `cl` before `lift_to_drag`). They need a dimensional case.
+//! 2. The spec is resolved into a [`Model`]: density from the standard atmosphere where an altitude is
+//!    given, C_L from trim and C_D, C_D,alpha from the polar where asked ([`LiftDrag::Polar`]), Eq. (4).
+//! 3. *Derivative* parameters (`rx` ... `rm_q`) and `cd_over_cl` overwrite the model's values. On a
+//!    dimensional case this means "reduce first, then override": the other derivatives and the reference
+//!    scales stay those of the dimensional case, so the result is still in seconds. Overriding `rg`
+//!    keeps the scales as they are (`rg` is then no longer `g cbar / 2V0^2`): dimensional columns use the
+//!    case's V0 and cbar.
+//!
+//! # What is held fixed and what is recomputed
+//!
+//! See [`Parameter::effect`] for each parameter. In short: with [`LiftDrag::Given`], C_L, C_D and
+//! C_D,alpha are inputs and stay fixed whatever else changes (a sweep of airspeed, density, mass or wing
+//! area then leaves the trim condition `W = q A_w C_L`: Eq. (4) is evaluated with the C_L given). With
+//! [`LiftDrag::Polar`] and no fixed C_L, C_L is re-trimmed at every point (`C_L = W / (q A_w)`), and
+//! `C_D = C_Dp + C_L^2/(pi e R_A)` (Eq. 41) and `C_D,alpha = 2 C_L,alpha C_L/(pi e R_A)` (Eq. 44) are
+//! recomputed from it.
+
+use super::SweepError;
+use crate::case::Thrust;
+use crate::spec::{Air, CaseSpec, DimensionalSpec, LiftDrag};
+use crate::units::*;
+use crate::Model;
+use std::fmt;
+use std::str::FromStr;
+
+/// A sweepable input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Parameter {
+    /// Equilibrium airspeed V0, m/s.
+    Airspeed,
+    /// Air density, kg/m^3 (replaces an altitude).
+    Density,
+    /// Geopotential altitude in the standard atmosphere, m (replaces a density).
+    Altitude,
+    /// Acceleration of gravity, m/s^2.
+    Gravity,
+    /// Mass, kg.
+    Mass,
+    /// Weight, N: sets the mass to `W / g`.
+    Weight,
+    /// Wing area, m^2.
+    WingArea,
+    /// Mean chord, m.
+    Chord,
+    /// Pitching moment of inertia, kg m^2.
+    Iyy,
+    /// Lift coefficient C_L.
+    Cl,
+    /// Drag coefficient C_D.
+    Cd,
+    /// Lift slope C_L,alpha, 1/rad.
+    ClAlpha,
+    /// Drag slope C_D,alpha, 1/rad.
+    CdAlpha,
+    /// Pitch-stability derivative C_M,alpha, 1/rad.
+    CmAlpha,
+    /// Pitch-damping derivative C_M,q.
+    CmQ,
+    /// Lift-to-drag ratio: sets `C_D = C_L / (L/D)`.
+    LiftToDrag,
+    /// Parasitic drag coefficient of the polar.
+    Cd0,
+    /// Oswald efficiency factor of the polar.
+    Oswald,
+    /// Aspect ratio of the polar.
+    AspectRatio,
+    /// Thrust force, N.
+    Thrust,
+    /// Change of thrust with airspeed, N s/m.
+    DthrustDv,
+    /// Thrust angle, rad.
+    ThrustAngle,
+    /// Axial thrust offset, m.
+    ThrustXOffset,
+    /// Normal thrust offset, m.
+    ThrustZOffset,
+    /// R_x.
+    Rx,
+    /// R_z.
+    Rz,
+    /// R_M.
+    Rm,
+    /// R_g.
+    Rg,
+    /// R_x,alpha.
+    RxAlpha,
+    /// R_z,alpha.
+    RzAlpha,
+    /// R_M,alpha.
+    RmAlpha,
+    /// R_M,q.
+    RmQ,
+    /// C_D/C_L as used by Eqs. (11) and (38).
+    CdOverCl,
+}
+
+impl Parameter {
+    /// Every parameter, in the order they are applied to a point.
+    pub const ALL: [Parameter; 33] = [
+        Parameter::Airspeed,
+        Parameter::Density,
+        Parameter::Altitude,
+        Parameter::Gravity,
+        Parameter::Mass,
+        Parameter::Weight,
+        Parameter::WingArea,
+        Parameter::Chord,
+        Parameter::Iyy,
+        Parameter::Cl,
+        Parameter::Cd,
+        Parameter::ClAlpha,
+        Parameter::CdAlpha,
+        Parameter::CmAlpha,
+        Parameter::CmQ,
+        Parameter::LiftToDrag,
+        Parameter::Cd0,
+        Parameter::Oswald,
+        Parameter::AspectRatio,
+        Parameter::Thrust,
+        Parameter::DthrustDv,
+        Parameter::ThrustAngle,
+        Parameter::ThrustXOffset,
+        Parameter::ThrustZOffset,
+        Parameter::Rx,
+        Parameter::Rz,
+        Parameter::Rm,
+        Parameter::Rg,
+        Parameter::RxAlpha,
+        Parameter::RzAlpha,
+        Parameter::RmAlpha,
+        Parameter::RmQ,
+        Parameter::CdOverCl,
+    ];
+
+    /// The input name (case files, `--param`, CSV column, Python keyword).
+    pub fn name(self) -> &'static str {
+        match self {
+            Parameter::Airspeed => "airspeed",
+            Parameter::Density => "density",
+            Parameter::Altitude => "altitude",
+            Parameter::Gravity => "gravity",
+            Parameter::Mass => "mass",
+            Parameter::Weight => "weight",
+            Parameter::WingArea => "wing_area",
+            Parameter::Chord => "chord",
+            Parameter::Iyy => "iyy",
+            Parameter::Cl => "cl",
+            Parameter::Cd => "cd",
+            Parameter::ClAlpha => "cl_alpha",
+            Parameter::CdAlpha => "cd_alpha",
+            Parameter::CmAlpha => "cm_alpha",
+            Parameter::CmQ => "cm_q",
+            Parameter::LiftToDrag => "lift_to_drag",
+            Parameter::Cd0 => "cd0",
+            Parameter::Oswald => "oswald",
+            Parameter::AspectRatio => "aspect_ratio",
+            Parameter::Thrust => "thrust",
+            Parameter::DthrustDv => "dthrust_dv",
+            Parameter::ThrustAngle => "thrust_angle",
+            Parameter::ThrustXOffset => "thrust_x_offset",
+            Parameter::ThrustZOffset => "thrust_z_offset",
+            Parameter::Rx => "rx",
+            Parameter::Rz => "rz",
+            Parameter::Rm => "rm",
+            Parameter::Rg => "rg",
+            Parameter::RxAlpha => "rx_alpha",
+            Parameter::RzAlpha => "rz_alpha",
+            Parameter::RmAlpha => "rm_alpha",
+            Parameter::RmQ => "rm_q",
+            Parameter::CdOverCl => "cd_over_cl",
+        }
+    }
+
+    /// The unit of the parameter's values (SI; `"-"` for dimensionless, `"1/rad"` for slopes).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Parameter::Airspeed => MetersPerSecond::UNIT,
+            Parameter::Density => KilogramsPerCubicMeter::UNIT,
+            Parameter::Altitude | Parameter::Chord => Meters::UNIT,
+            Parameter::ThrustXOffset | Parameter::ThrustZOffset => Meters::UNIT,
+            Parameter::Gravity => MetersPerSecondSquared::UNIT,
+            Parameter::Mass => Kilograms::UNIT,
+            Parameter::Weight | Parameter::Thrust => Newtons::UNIT,
+            Parameter::WingArea => SquareMeters::UNIT,
+            Parameter::Iyy => KilogramSquareMeters::UNIT,
+            Parameter::DthrustDv => NewtonSecondsPerMeter::UNIT,
+            Parameter::ThrustAngle => Radians::UNIT,
+            Parameter::ClAlpha | Parameter::CdAlpha | Parameter::CmAlpha => "1/rad",
+            _ => "-",
+        }
+    }
+
+    /// A short description for `--help` and headers.
+    pub fn description(self) -> &'static str {
+        match self {
+            Parameter::Airspeed => "equilibrium airspeed V0",
+            Parameter::Density => "air density rho",
+            Parameter::Altitude => "geopotential altitude (standard atmosphere, -500 m to 20 km)",
+            Parameter::Gravity => "acceleration of gravity g",
+            Parameter::Mass => "airplane mass m",
+            Parameter::Weight => "airplane weight W (sets m = W/g)",
+            Parameter::WingArea => "wing area A_w",
+            Parameter::Chord => "mean chord cbar",
+            Parameter::Iyy => "pitching moment of inertia I_yy",
+            Parameter::Cl => "lift coefficient C_L",
+            Parameter::Cd => "drag coefficient C_D",
+            Parameter::ClAlpha => "lift slope C_L,alpha",
+            Parameter::CdAlpha => "drag slope C_D,alpha",
+            Parameter::CmAlpha => "pitch-stability derivative C_M,alpha",
+            Parameter::CmQ => "pitch-damping derivative C_M,q",
+            Parameter::LiftToDrag => "lift-to-drag ratio L/D (sets C_D = C_L/(L/D))",
+            Parameter::Cd0 => "parasitic drag coefficient C_Dp of the drag polar",
+            Parameter::Oswald => "Oswald efficiency factor e of the drag polar",
+            Parameter::AspectRatio => "aspect ratio R_A of the drag polar",
+            Parameter::Thrust => "thrust F_T",
+            Parameter::DthrustDv => "change of thrust with airspeed dF_T/dV",
+            Parameter::ThrustAngle => "thrust angle alpha_T",
+            Parameter::ThrustXOffset => "axial thrust offset x_T",
+            Parameter::ThrustZOffset => "normal thrust offset z_T",
+            Parameter::Rx => "dimensionless derivative R_x (Eq. 4)",
+            Parameter::Rz => "dimensionless derivative R_z (Eq. 4)",
+            Parameter::Rm => "dimensionless derivative R_M (Eq. 4)",
+            Parameter::Rg => "dimensionless gravity R_g = g cbar / 2V0^2",
+            Parameter::RxAlpha => "dimensionless derivative R_x,alpha (Eq. 4)",
+            Parameter::RzAlpha => "dimensionless derivative R_z,alpha (Eq. 4)",
+            Parameter::RmAlpha => "dimensionless derivative R_M,alpha (Eq. 4)",
+            Parameter::RmQ => "dimensionless derivative R_M,q (Eq. 4)",
+            Parameter::CdOverCl => "drag-to-lift ratio C_D/C_L used by Eqs. (11) and (38)",
+        }
+    }
+
+    /// True for the eight dimensionless derivatives of Eq. (1) (applied to the model after Eq. 4).
+    pub fn is_derivative(self) -> bool {
+        matches!(
+            self,
+            Parameter::Rx
+                | Parameter::Rz
+                | Parameter::Rm
+                | Parameter::Rg
+                | Parameter::RxAlpha
+                | Parameter::RzAlpha
+                | Parameter::RmAlpha
+                | Parameter::RmQ
+        )
+    }
+
+    /// True when the parameter is applied to the [`Model`] (after Eq. 4) rather than to the dimensional
+    /// spec: the derivatives and `cd_over_cl`. These apply to both kinds of case.
+    pub fn applies_to_model(self) -> bool {
+        self.is_derivative() || self == Parameter::CdOverCl
+    }
+
+    /// What sweeping this parameter holds fixed and what it recomputes, for a case whose lift and drag are
+    /// given as `lift_drag` (`None`: a case given by its derivatives). One sentence, for `--help` and
+    /// output headers.
+    pub fn effect(self, lift_drag: Option<&LiftDrag>) -> String {
+        let trimmed = matches!(lift_drag, Some(LiftDrag::Polar { cl: None, .. }));
+        let polar = matches!(lift_drag, Some(LiftDrag::Polar { .. }));
+        let retrim = "C_L re-trimmed (C_L = W/(q A_w)), C_D (Eq. 41) and C_D,alpha (Eq. 44) recomputed from \
+                      the polar, then Eq. (4)";
+        let fixed = if polar {
+            "C_L fixed at the case's value, C_D and C_D,alpha from the polar, then Eq. (4)"
+        } else {
+            "C_L, C_D and C_D,alpha held at the case's values (the point need not be in trim), then Eq. (4)"
+        };
+        let name = self.name();
+        if self.applies_to_model() {
+            return match lift_drag {
+                None => format!("{name}: set directly; every other derivative held fixed"),
+                Some(_) => format!(
+                    "{name}: overrides the value Eq. (4) gives for the dimensional case; every other \
+                     derivative and the scales V0, cbar stay those of the case"
+                ),
+            };
+        }
+        match self {
+            Parameter::Airspeed
+            | Parameter::Density
+            | Parameter::Altitude
+            | Parameter::Gravity
+            | Parameter::Mass
+            | Parameter::Weight
+            | Parameter::WingArea => {
+                if trimmed {
+                    format!("{name}: {retrim}")
+                } else {
+                    format!("{name}: {fixed}")
+                }
+            }
+            Parameter::Cl if polar => "cl: C_L set (no trim), C_D (Eq. 41) and C_D,alpha (Eq. 44) recomputed \
+                                        from the polar, then Eq. (4)"
+                .into(),
+            Parameter::Cl => "cl: C_L set; C_D and C_D,alpha held fixed, then Eq. (4)".into(),
+            Parameter::LiftToDrag => {
+                "lift_to_drag: C_D = C_L/(L/D) with C_L and C_D,alpha held fixed, then Eq. (4)".into()
+            }
+            Parameter::ClAlpha if polar => {
+                "cl_alpha: set; C_D,alpha recomputed by Eq. (44), then Eq. (4)".into()
+            }
+            Parameter::Cd0 | Parameter::Oswald | Parameter::AspectRatio => format!(
+                "{name}: polar changed; C_D (Eq. 41) and C_D,alpha (Eq. 44) recomputed{}, then Eq. (4)",
+                if trimmed { " at the trimmed C_L" } else { "" }
+            ),
+            _ => format!("{name}: set; every other input held fixed, then Eq. (4)"),
+        }
+    }
+
+    /// Parameters that set the same input as this one (sweeping both together is refused).
+    pub fn conflicts_with(self, other: Parameter) -> bool {
+        use Parameter::*;
+        matches!(
+            (self, other),
+            (Density, Altitude)
+                | (Altitude, Density)
+                | (Mass, Weight)
+                | (Weight, Mass)
+                | (Cd, LiftToDrag)
+                | (LiftToDrag, Cd)
+        )
+    }
+
+    /// Why this parameter cannot be applied to `spec`, or `None` when it can.
+    pub fn not_applicable_reason(self, spec: &CaseSpec) -> Option<&'static str> {
+        if self.applies_to_model() {
+            return None;
+        }
+        let CaseSpec::Dimensional(d) = spec else {
+            return Some(
+                "a dimensional parameter needs a dimensional case; this case is given by its derivatives",
+            );
+        };
+        match (self, &d.lift_drag) {
+            (Parameter::Cd | Parameter::CdAlpha | Parameter::LiftToDrag, LiftDrag::Polar { .. }) => Some(
+                "this case takes C_D and C_D,alpha from a drag polar; sweep cd0, oswald or aspect_ratio instead",
+            ),
+            (Parameter::Cd0 | Parameter::Oswald | Parameter::AspectRatio, LiftDrag::Given { .. }) => {
+                Some("this case gives C_D directly, not a drag polar")
+            }
+            _ => None,
+        }
+    }
+
+    /// Write `value` into a dimensional spec (step 1 of the module documentation). The value is not
+    /// checked here; resolving the spec validates it.
+    pub(crate) fn apply_dimensional(
+        self,
+        spec: &mut DimensionalSpec,
+        value: f64,
+    ) -> Result<(), SweepError> {
+        let not_applicable = |why: &'static str| SweepError::NotApplicable {
+            parameter: self,
+            why,
+        };
+        match self {
+            Parameter::Airspeed => spec.airspeed = MetersPerSecond(value),
+            Parameter::Density => spec.air = Air::Density(KilogramsPerCubicMeter(value)),
+            Parameter::Altitude => spec.air = Air::Altitude(Meters(value)),
+            Parameter::Gravity => spec.gravity = MetersPerSecondSquared(value),
+            Parameter::Mass => spec.airplane.mass = Kilograms(value),
+            Parameter::Weight => spec.airplane.mass = Kilograms(value / spec.gravity.0),
+            Parameter::WingArea => spec.airplane.wing_area = SquareMeters(value),
+            Parameter::Chord => spec.airplane.chord = Meters(value),
+            Parameter::Iyy => spec.airplane.iyy = KilogramSquareMeters(value),
+            Parameter::ClAlpha => spec.cl_alpha = value,
+            Parameter::CmAlpha => spec.cm_alpha = value,
+            Parameter::CmQ => spec.cm_q = value,
+            Parameter::Thrust => thrust(spec).thrust = Newtons(value),
+            Parameter::DthrustDv => thrust(spec).dthrust_dv = NewtonSecondsPerMeter(value),
+            Parameter::ThrustAngle => thrust(spec).angle = Radians(value),
+            Parameter::ThrustXOffset => thrust(spec).x_offset = Meters(value),
+            Parameter::ThrustZOffset => thrust(spec).z_offset = Meters(value),
+            Parameter::Cl => match &mut spec.lift_drag {
+                LiftDrag::Given { cl, .. } => *cl = value,
+                LiftDrag::Polar { cl, .. } => *cl = Some(value),
+            },
+            Parameter::Cd | Parameter::CdAlpha | Parameter::LiftToDrag => match &mut spec.lift_drag {
+                LiftDrag::Given { cl, cd, cd_alpha } => match self {
+                    Parameter::Cd => *cd = value,
+                    Parameter::CdAlpha => *cd_alpha = value,
+                    _ => *cd = *cl / value,
+                },
+                LiftDrag::Polar { .. } => {
+                    return Err(not_applicable(
+                        "this case takes C_D and C_D,alpha from a drag polar; sweep cd0, oswald or aspect_ratio instead",
+                    ))
+                }
+            },
+            Parameter::Cd0 | Parameter::Oswald | Parameter::AspectRatio => match &mut spec.lift_drag {
+                LiftDrag::Polar { polar, .. } => match self {
+                    Parameter::Cd0 => polar.cd0 = value,
+                    Parameter::Oswald => polar.oswald = value,
+                    _ => polar.aspect_ratio = value,
+                },
+                LiftDrag::Given { .. } => {
+                    return Err(not_applicable("this case gives C_D directly, not a drag polar"))
+                }
+            },
+            _ => {
+                return Err(not_applicable(
+                    "a derivative parameter is applied to the model, not the dimensional spec",
+                ))
+            }
+        }
+        Ok(())
+    }
+
+    /// Overwrite a model value (step 3 of the module documentation).
+    pub(crate) fn apply_model(self, model: &mut Model, value: f64) -> Result<(), SweepError> {
+        let d = &mut model.derivatives;
+        match self {
+            Parameter::Rx => d.rx = value,
+            Parameter::Rz => d.rz = value,
+            Parameter::Rm => d.rm = value,
+            Parameter::Rg => d.rg = value,
+            Parameter::RxAlpha => d.rx_alpha = value,
+            Parameter::RzAlpha => d.rz_alpha = value,
+            Parameter::RmAlpha => d.rm_alpha = value,
+            Parameter::RmQ => d.rm_q = value,
+            Parameter::CdOverCl => model.cd_over_cl = Some(value),
+            _ => {
+                return Err(SweepError::NotApplicable {
+                    parameter: self,
+                    why:
+                        "a dimensional parameter is applied to the dimensional spec, not the model",
+                })
+            }
+        }
+        Ok(())
+    }
+
+    /// The closest parameter name to `name` by edit distance, when it is close enough to be a typo.
+    pub fn closest(name: &str) -> Option<Parameter> {
+        let lower = name.to_ascii_lowercase();
+        Parameter::ALL
+            .into_iter()
+            .map(|p| (levenshtein(&lower, p.name()), p))
+            .min_by_key(|(d, _)| *d)
+            .filter(|(d, p)| *d <= (p.name().len() / 3).max(2))
+            .map(|(_, p)| p)
+    }
+
+    /// Every valid name, comma separated, for error messages and `--help`.
+    pub fn valid_names() -> String {
+        Parameter::ALL
+            .iter()
+            .map(|p| p.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+impl fmt::Display for Parameter {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Parameter {
+    type Err = SweepError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Parameter::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| SweepError::UnknownParameter {
+                name: s.to_owned(),
+                suggestion: Parameter::closest(s),
+            })
+    }
+}
+
+/// The Levenshtein distance between two strings (insertions, deletions, substitutions), by characters.
+fn levenshtein(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let above = row[j + 1];
+            row[j + 1] = if ca == *cb {
+                diagonal
+            } else {
+                1 + diagonal.min(above).min(row[j])
+            };
+            diagonal = above;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn levenshtein_counts_edits() {
+        assert_eq!(levenshtein("airsped", "airspeed"), 1);
+        assert_eq!(levenshtein("", "abc"), 3);
+        assert_eq!(levenshtein("kitten", "sitting"), 3);
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for p in Parameter::ALL {
+            assert_eq!(p.name().parse::<Parameter>(), Ok(p));
+        }
+    }
+}
+
+/// The thrust of a spec, created (zero, aligned) when the spec has none.
+fn thrust(spec: &mut DimensionalSpec) -> &mut Thrust {
+    spec.thrust.get_or_insert_with(Thrust::default)
+}
