@@ -1,0 +1,486 @@
+"""phugoid: the phugoid of a conventional airplane, exact and approximate, vectorized over numpy arrays.
+
+After W. F. Phillips, "Phugoid Approximation for Conventional Airplanes", *Journal of Aircraft* 37(1), 2000;
+equation numbers are the paper's. All numerics run in the Rust library ``phugoid-core``; this package converts
+arrays, releases the GIL and runs the points in parallel.
+
+Array functions (broadcasting like numpy, any real dtype, NaN+NaNj where a method does not apply or the mode is
+not oscillatory, with ``return_status=True`` saying which):
+
+- :func:`eigenvalues` / :func:`eigenvalues_dimensional`: the phugoid eigenvalue by any method;
+- :func:`exact` / :func:`exact_dimensional`: the exact eigenvalue and eigenvector of Eq. (1);
+- :func:`derivatives`: Eq. (4), dimensional data to the eight dimensionless derivatives.
+
+One airplane: :class:`Case` (keyword arguments or :meth:`Case.from_toml`) and its :meth:`Case.analyze`
+(:class:`Analysis`: the exact phugoid and short period, every approximation, the ratios of Eqs. (35)-(37) and
+the damping split of Eqs. (40)-(47)).
+
+Dimensionless eigenvalues are per unit dimensionless time ``tau = 2 V0 t / cbar`` (Eq. 3); ``per_second=True``
+converts them to 1/s. Inputs are SI: kg, N, m, m^2, kg m^2, m/s, kg/m^3, m/s^2, rad; coefficient slopes per rad.
+
+Scale-out on Dask: :mod:`phugoid.dask` (``pip install phugoid[dask]``). Plots: :func:`plot`
+(``pip install phugoid[plot]``).
+"""
+
+from __future__ import annotations
+
+import enum
+from typing import Any
+
+import numpy as np
+
+from . import _phugoid
+from ._case import Analysis, Case, DampingSplit, ExactSolution, Mode, Ratios
+from ._convert import (
+    STANDARD_GRAVITY,
+    check_method,
+    check_threads,
+    inputs as _inputs,
+    scalar_or_array as _out,
+)
+
+__all__ = [
+    "METHODS",
+    "EQUATIONS",
+    "STANDARD_GRAVITY",
+    "Status",
+    "eigenvalues",
+    "exact",
+    "eigenvalues_dimensional",
+    "exact_dimensional",
+    "derivatives",
+    "Case",
+    "Analysis",
+    "Mode",
+    "ExactSolution",
+    "Ratios",
+    "DampingSplit",
+    "plot",
+]
+
+__version__ = "0.1.0"
+
+#: Every method name, exact first: ``exact`` (Eq. 1), ``lanchester`` (Eq. 11 without drag), ``classic``
+#: (Eqs. 11-12), ``bloy`` (Eqs. 6-7), ``phillips`` (Eqs. 34, 20), ``phillips_level`` (Eqs. 38, 20),
+#: ``phillips_quadratic`` (Eqs. 22, 16-17, 33, 20).
+METHODS: tuple[str, ...] = tuple(_phugoid.METHODS)
+
+#: The paper's equations behind each method.
+EQUATIONS: dict[str, str] = dict(_phugoid.EQUATIONS)
+
+
+class Status(enum.IntEnum):
+    """Why a point of an array result is (or is not) NaN: one ``uint8`` per point with ``return_status=True``.
+
+    Only ``OSCILLATORY`` points carry a finite eigenvalue; every other code comes with NaN+NaNj.
+    """
+
+    #: A complex pair: the upper-half-plane eigenvalue is given.
+    OSCILLATORY = 0
+    #: The pair is two real roots: no phugoid oscillation (a result, not an error).
+    NOT_OSCILLATORY = 1
+    #: The method needs C_D/C_L (``classic`` Eq. 11, ``phillips_level`` Eq. 38) and none was given.
+    NEEDS_CD_OVER_CL = 2
+    #: A denominator of the closed form vanishes (R_M,alpha = 0 in Eq. 6, R_M,alpha - R_z,alpha R_M,q = 0 in
+    #: Eqs. 25-28 and 35-37, R_z = 0 in Eq. 34).
+    SINGULAR = 3
+    #: R_g R_za < 0 in Eq. (33): no natural frequency (statically unstable airplane).
+    NO_NATURAL_FREQUENCY = 4
+    #: The exact eigen-solver did not converge or gave no eigenvector (pathological, though finite, input).
+    SOLVER_FAILED = 5
+
+
+def eigenvalues(
+    method: str,
+    *,
+    rx: Any,
+    rz: Any,
+    rm: Any,
+    rg: Any,
+    rx_alpha: Any,
+    rz_alpha: Any,
+    rm_alpha: Any,
+    rm_q: Any,
+    cd_over_cl: Any = None,
+    airspeed: Any = None,
+    chord: Any = None,
+    per_second: bool = False,
+    return_status: bool = False,
+    threads: int | None = None,
+) -> Any:
+    """The phugoid eigenvalue by ``method`` at every broadcast point of the eight derivatives of Eq. (1).
+
+    Parameters
+    ----------
+    method
+        One of :data:`METHODS`: ``exact`` (eigenvalues of Eq. 1), ``lanchester`` (``i sqrt(2) R_g``),
+        ``classic`` (Eq. 11, needs ``cd_over_cl``), ``bloy`` (Eq. 6), ``phillips`` (Eq. 34 with the ratios of
+        Eqs. 35-37), ``phillips_level`` (Eq. 38, needs ``cd_over_cl``), ``phillips_quadratic`` (Eq. 22 with
+        Eqs. 16-17 and 33).
+    rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q
+        The dimensionless derivatives R_x, R_z, R_M, R_g, R_x,alpha, R_z,alpha, R_M,alpha, R_M,q of Eq. (1)
+        (Eq. 4 gives them from dimensional data; see :func:`derivatives`). Numbers or array-likes of any
+        real dtype, broadcast together. ``rg`` must be > 0; all must be finite.
+    cd_over_cl
+        The drag-to-lift ratio C_D/C_L at equilibrium (dimensionless), used by Eqs. (11) and (38).
+    airspeed, chord
+        V0 (m/s) and cbar (m), the reference scales of Eq. (3); needed only for ``per_second``.
+    per_second
+        Return eigenvalues in 1/s (``lambda * 2 V0 / cbar``) instead of per unit tau.
+    return_status
+        Also return a ``uint8`` array of :class:`Status` codes.
+    threads
+        Number of threads (a rayon pool of that size); ``None`` uses every core (or ``RAYON_NUM_THREADS``).
+
+    Returns
+    -------
+    numpy.ndarray of complex128, the broadcast shape
+        The phugoid eigenvalue in the upper half-plane (its conjugate is the other root), per unit tau or in
+        1/s; NaN+NaNj only where the method does not apply or the phugoid is not oscillatory. A numpy scalar
+        when every input is a scalar. With ``return_status``, ``(eigenvalues, status)``.
+
+    Raises
+    ------
+    ValueError
+        Unknown method; an argument that is None, not real numbers, non-finite, or ``rg <= 0`` (the message
+        names the argument, its value and its index); shapes that do not broadcast.
+    """
+    ev, st = _phugoid.eigenvalues(
+        check_method(method),
+        _inputs(
+            rx=rx,
+            rz=rz,
+            rm=rm,
+            rg=rg,
+            rx_alpha=rx_alpha,
+            rz_alpha=rz_alpha,
+            rm_alpha=rm_alpha,
+            rm_q=rm_q,
+            cd_over_cl=cd_over_cl,
+            airspeed=airspeed,
+            chord=chord,
+        ),
+        bool(per_second),
+        check_threads(threads),
+    )
+    return (_out(ev), _out(st)) if return_status else _out(ev)
+
+
+def exact(
+    *,
+    rx: Any,
+    rz: Any,
+    rm: Any,
+    rg: Any,
+    rx_alpha: Any,
+    rz_alpha: Any,
+    rm_alpha: Any,
+    rm_q: Any,
+    airspeed: Any = None,
+    chord: Any = None,
+    mode: str = "phugoid",
+    per_second: bool = False,
+    return_status: bool = False,
+    threads: int | None = None,
+) -> Any:
+    """The exact phugoid (or short-period) eigenvalue and eigenvector of Eq. (1) at every broadcast point.
+
+    Parameters are those of :func:`eigenvalues` (without ``method`` and ``cd_over_cl``), plus ``mode``:
+    ``"phugoid"`` (the pair with the lower undamped natural frequency) or ``"short_period"``.
+
+    Returns
+    -------
+    (eigenvalues, eigenvectors)
+        ``eigenvalues``: complex128 of the broadcast shape, the upper-half-plane root (per unit tau, or 1/s with
+        ``per_second``). ``eigenvectors``: complex128 of shape ``(..., 6)`` in the order
+        ``(Delta v, Delta alpha, Delta q, Delta xi, Delta zeta, Delta theta)`` (the states of Eq. 1, all
+        dimensionless), normalized as the paper prints them: unit 2-norm, the altitude component Delta zeta
+        real and positive. NaN where the mode is not oscillatory. With ``return_status``, a third array of
+        :class:`Status` codes.
+
+    Raises
+    ------
+    ValueError
+        As :func:`eigenvalues`.
+    """
+    ev, vec, st = _phugoid.exact(
+        _inputs(
+            rx=rx,
+            rz=rz,
+            rm=rm,
+            rg=rg,
+            rx_alpha=rx_alpha,
+            rz_alpha=rz_alpha,
+            rm_alpha=rm_alpha,
+            rm_q=rm_q,
+            airspeed=airspeed,
+            chord=chord,
+        ),
+        mode,
+        bool(per_second),
+        check_threads(threads),
+    )
+    return (_out(ev), vec, _out(st)) if return_status else (_out(ev), vec)
+
+
+_DIMENSIONAL_DOC = """
+    Dimensional inputs (SI), broadcast together; numbers or array-likes of any real dtype:
+
+    - ``mass`` (kg) or ``weight`` (N, ``m = W / g``); ``wing_area`` A_w (m^2); ``chord`` cbar (m);
+      ``iyy`` I_yy (kg m^2);
+    - ``airspeed`` V0 (m/s); ``density`` rho (kg/m^3) or ``altitude`` (m, geopotential, International
+      Standard Atmosphere, -500 m to 20 km); ``gravity`` g (m/s^2, default 9.80665);
+    - ``cl``, ``cd``, ``cd_alpha`` (C_L, C_D, C_D,alpha per rad), or a parabolic drag polar ``cd0``, ``oswald``,
+      ``aspect_ratio`` (C_D = C_D0 + C_L^2 / (pi e R_A), C_D,alpha from Eq. 44) with C_L from level-flight trim
+      (``W = q A_w C_L``) unless ``cl`` is given;
+    - ``cl_alpha`` (per rad), ``cm_alpha`` (per rad), ``cm_q`` (per unit ``q cbar / 2 V0``);
+    - optional thrust: ``thrust`` F_T (N), ``dthrust_dv`` (N s/m), ``thrust_angle`` (rad), ``thrust_x_offset``,
+      ``thrust_z_offset`` (m); missing ones are 0.
+
+    Eq. (4) reduces them to the derivatives of Eq. (1); C_D/C_L is known, so every method applies.
+"""
+
+
+def _dimensional(**kwargs: Any) -> dict[str, np.ndarray]:
+    return _inputs(**kwargs)
+
+
+def eigenvalues_dimensional(
+    method: str,
+    *,
+    wing_area: Any,
+    chord: Any,
+    iyy: Any,
+    airspeed: Any,
+    cl_alpha: Any,
+    cm_alpha: Any,
+    cm_q: Any,
+    mass: Any = None,
+    weight: Any = None,
+    density: Any = None,
+    altitude: Any = None,
+    cl: Any = None,
+    cd: Any = None,
+    cd_alpha: Any = None,
+    cd0: Any = None,
+    oswald: Any = None,
+    aspect_ratio: Any = None,
+    gravity: Any = STANDARD_GRAVITY,
+    thrust: Any = None,
+    dthrust_dv: Any = None,
+    thrust_angle: Any = None,
+    thrust_x_offset: Any = None,
+    thrust_z_offset: Any = None,
+    per_second: bool = False,
+    return_status: bool = False,
+    threads: int | None = None,
+) -> Any:
+    ev, st = _phugoid.eigenvalues(
+        check_method(method),
+        _dimensional(
+            mass=mass,
+            weight=weight,
+            wing_area=wing_area,
+            chord=chord,
+            iyy=iyy,
+            airspeed=airspeed,
+            density=density,
+            altitude=altitude,
+            gravity=gravity,
+            cl=cl,
+            cd=cd,
+            cd_alpha=cd_alpha,
+            cd0=cd0,
+            oswald=oswald,
+            aspect_ratio=aspect_ratio,
+            cl_alpha=cl_alpha,
+            cm_alpha=cm_alpha,
+            cm_q=cm_q,
+            thrust=thrust,
+            dthrust_dv=dthrust_dv,
+            thrust_angle=thrust_angle,
+            thrust_x_offset=thrust_x_offset,
+            thrust_z_offset=thrust_z_offset,
+        ),
+        bool(per_second),
+        check_threads(threads),
+    )
+    return (_out(ev), _out(st)) if return_status else _out(ev)
+
+
+eigenvalues_dimensional.__doc__ = (
+    """The phugoid eigenvalue by ``method`` at every broadcast point of dimensional data (Eq. 4, then as
+    :func:`eigenvalues`).
+"""
+    + _DIMENSIONAL_DOC
+    + """
+    Returns the eigenvalue per unit tau (``tau = 2 V0 t / cbar``, Eq. 3), or in 1/s with ``per_second=True``;
+    ``return_status`` and ``threads`` as in :func:`eigenvalues`. A bad value (mass <= 0, NaN, C_L <= 0, ...)
+    is a ``ValueError`` naming the argument, its value and its index.
+"""
+)
+
+
+def exact_dimensional(
+    *,
+    wing_area: Any,
+    chord: Any,
+    iyy: Any,
+    airspeed: Any,
+    cl_alpha: Any,
+    cm_alpha: Any,
+    cm_q: Any,
+    mass: Any = None,
+    weight: Any = None,
+    density: Any = None,
+    altitude: Any = None,
+    cl: Any = None,
+    cd: Any = None,
+    cd_alpha: Any = None,
+    cd0: Any = None,
+    oswald: Any = None,
+    aspect_ratio: Any = None,
+    gravity: Any = STANDARD_GRAVITY,
+    thrust: Any = None,
+    dthrust_dv: Any = None,
+    thrust_angle: Any = None,
+    thrust_x_offset: Any = None,
+    thrust_z_offset: Any = None,
+    mode: str = "phugoid",
+    per_second: bool = False,
+    return_status: bool = False,
+    threads: int | None = None,
+) -> Any:
+    ev, vec, st = _phugoid.exact(
+        _dimensional(
+            mass=mass,
+            weight=weight,
+            wing_area=wing_area,
+            chord=chord,
+            iyy=iyy,
+            airspeed=airspeed,
+            density=density,
+            altitude=altitude,
+            gravity=gravity,
+            cl=cl,
+            cd=cd,
+            cd_alpha=cd_alpha,
+            cd0=cd0,
+            oswald=oswald,
+            aspect_ratio=aspect_ratio,
+            cl_alpha=cl_alpha,
+            cm_alpha=cm_alpha,
+            cm_q=cm_q,
+            thrust=thrust,
+            dthrust_dv=dthrust_dv,
+            thrust_angle=thrust_angle,
+            thrust_x_offset=thrust_x_offset,
+            thrust_z_offset=thrust_z_offset,
+        ),
+        mode,
+        bool(per_second),
+        check_threads(threads),
+    )
+    return (_out(ev), vec, _out(st)) if return_status else (_out(ev), vec)
+
+
+exact_dimensional.__doc__ = (
+    """The exact phugoid (or ``mode="short_period"``) eigenvalue and eigenvector of Eq. (1) at every broadcast
+    point of dimensional data (Eq. 4, then as :func:`exact`).
+"""
+    + _DIMENSIONAL_DOC
+    + """
+    Returns ``(eigenvalues, eigenvectors)`` as :func:`exact`: eigenvalues per unit tau (1/s with
+    ``per_second``), eigenvectors ``(..., 6)`` in the order v, alpha, q, xi, zeta, theta, unit 2-norm with
+    Delta zeta real and positive.
+"""
+)
+
+
+#: The keys of :func:`derivatives`' result, in order.
+DERIVATIVE_KEYS: tuple[str, ...] = (*_phugoid.DERIVATIVE_NAMES, "cd_over_cl")
+
+
+def derivatives(
+    *,
+    wing_area: Any,
+    chord: Any,
+    iyy: Any,
+    airspeed: Any,
+    cl_alpha: Any,
+    cm_alpha: Any,
+    cm_q: Any,
+    mass: Any = None,
+    weight: Any = None,
+    density: Any = None,
+    altitude: Any = None,
+    cl: Any = None,
+    cd: Any = None,
+    cd_alpha: Any = None,
+    cd0: Any = None,
+    oswald: Any = None,
+    aspect_ratio: Any = None,
+    gravity: Any = STANDARD_GRAVITY,
+    thrust: Any = None,
+    dthrust_dv: Any = None,
+    thrust_angle: Any = None,
+    thrust_x_offset: Any = None,
+    thrust_z_offset: Any = None,
+    threads: int | None = None,
+) -> dict[str, Any]:
+    out = _phugoid.derivatives(
+        _dimensional(
+            mass=mass,
+            weight=weight,
+            wing_area=wing_area,
+            chord=chord,
+            iyy=iyy,
+            airspeed=airspeed,
+            density=density,
+            altitude=altitude,
+            gravity=gravity,
+            cl=cl,
+            cd=cd,
+            cd_alpha=cd_alpha,
+            cd0=cd0,
+            oswald=oswald,
+            aspect_ratio=aspect_ratio,
+            cl_alpha=cl_alpha,
+            cm_alpha=cm_alpha,
+            cm_q=cm_q,
+            thrust=thrust,
+            dthrust_dv=dthrust_dv,
+            thrust_angle=thrust_angle,
+            thrust_x_offset=thrust_x_offset,
+            thrust_z_offset=thrust_z_offset,
+        ),
+        check_threads(threads),
+    )
+    # Contiguous columns, so that passing them back into eigenvalues() needs no copy.
+    return {k: _out(np.ascontiguousarray(out[..., j])) for j, k in enumerate(DERIVATIVE_KEYS)}
+
+
+derivatives.__doc__ = (
+    """Eq. (4): the dimensionless derivatives of Eq. (1) at every broadcast point of dimensional data.
+"""
+    + _DIMENSIONAL_DOC
+    + """
+    With ``k = rho A_w cbar / 2m`` and ``k_M = rho A_w cbar^3 / 8 I_yy``: ``R_x = k (-C_D + ...)``,
+    ``R_z = k (-C_L - ...)``, ``R_g = g cbar / 2 V0^2``, ``R_x,alpha = k (C_L - C_D,alpha) / 2``,
+    ``R_z,alpha = -k (C_L,alpha + C_D) / 2``, ``R_M,alpha = k_M C_M,alpha``, ``R_M,q = k_M C_M,q`` (thrust terms
+    as in the paper).
+
+    Returns a dict ``{rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q, cd_over_cl}`` of float64 arrays of
+    the broadcast shape (all dimensionless), ready to pass to :func:`eigenvalues` as ``**kwargs``.
+"""
+)
+
+
+def plot(*args: Any, **kwargs: Any) -> Any:
+    """Plot eigenvalues against a parameter (needs matplotlib: ``pip install phugoid[plot]``).
+
+    See :func:`phugoid._plot.plot` for the arguments.
+    """
+    from ._plot import plot as _plot
+
+    return _plot(*args, **kwargs)

@@ -1,0 +1,597 @@
+"""One airplane: :class:`Case` (keyword arguments in SI units, or a CLI case file) and its :class:`Analysis`.
+
+Everything numeric comes from the Rust core through ``_phugoid.model`` and ``_phugoid.analyze``; the classes
+here hold the results, print them and turn them into plain dicts.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+import sys
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+import numpy as np
+
+from . import _phugoid
+from ._convert import as_float_array
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - exercised on Python 3.10 only
+    import tomli as tomllib
+
+#: Keyword arguments of the derivative form: the eight derivatives of Eq. (1), C_D/C_L, and the reference
+#: scales V0 (m/s) and cbar (m) of Eq. (3).
+DERIVATIVE_ARGS: tuple[str, ...] = (*_phugoid.DERIVATIVE_NAMES, "cd_over_cl", "airspeed", "chord")
+#: Keyword arguments of the dimensional form (SI).
+DIMENSIONAL_ARGS: tuple[str, ...] = tuple(_phugoid.DIMENSIONAL_NAMES)
+
+#: The CLI's case-file tables and keys, and the keyword argument each key is.
+TOML_TABLES: dict[str, dict[str, str]] = {
+    "derivatives": {k: k for k in (*_phugoid.DERIVATIVE_NAMES, "cd_over_cl")},
+    "aircraft": {k: k for k in ("mass", "weight", "wing_area", "chord", "iyy")},
+    "condition": {k: k for k in ("airspeed", "density", "altitude", "gravity")},
+    "aero": {
+        k: k
+        for k in (
+            "cl",
+            "cd",
+            "cl_alpha",
+            "cd_alpha",
+            "cm_alpha",
+            "cm_q",
+            "cd0",
+            "oswald",
+            "aspect_ratio",
+        )
+    },
+    "thrust": {
+        "thrust": "thrust",
+        "dthrust_dv": "dthrust_dv",
+        "angle": "thrust_angle",
+        "x_offset": "thrust_x_offset",
+        "z_offset": "thrust_z_offset",
+    },
+}
+
+
+def _suggest(name: str, choices: Any) -> str:
+    close = difflib.get_close_matches(name, list(choices), n=1)
+    return f" (did you mean {close[0]}?)" if close else ""
+
+
+def _complex(z: Any) -> complex:
+    return complex(z)
+
+
+def _pair(z: complex) -> list[float]:
+    return [z.real, z.imag]
+
+
+@dataclass(frozen=True)
+class Mode:
+    """A mode of Eq. (1) by one method: its roots, what they mean, and the same in seconds.
+
+    Dimensionless values are per unit ``tau = 2 V0 t / cbar`` (Eq. 3); the ``*_s`` and ``*_per_s`` fields are
+    in seconds and 1/s and are ``None`` when the reference scales (V0, cbar) are unknown. Damping ratio
+    ``-(l1 + l2) / (2 sqrt(l1 l2))`` carries its sign (negative when divergent).
+    """
+
+    #: Method name (see :data:`phugoid.METHODS`), or ``"exact"`` / ``"exact short period"``.
+    method: str
+    #: The governing root: the upper-half-plane one of a complex pair, the larger real root otherwise.
+    eigenvalue: complex
+    #: Both roots.
+    roots: tuple[complex, complex]
+    #: Eigenvector of ``eigenvalue`` (v, alpha, q, xi, zeta, theta), unit 2-norm, Delta zeta real > 0; None
+    #: where the method gives none.
+    eigenvector: np.ndarray | None
+    #: A complex pair?
+    oscillatory: bool
+    #: Growing (``Re > 0``)?
+    divergent: bool
+    #: Undamped natural frequency per unit tau, ``sqrt(|l1 l2|)``.
+    undamped_frequency: float
+    #: Damped frequency per unit tau (``Im``; 0 when not oscillatory).
+    damped_frequency: float
+    #: Damping ratio with its sign; None for real roots of opposite signs.
+    damping_ratio: float | None
+    #: ``ln 2 / |Re|`` in tau, when convergent.
+    time_to_half: float | None
+    #: ``ln 2 / Re`` in tau, when divergent.
+    time_to_double: float | None
+    #: The eigenvalue in 1/s.
+    eigenvalue_per_s: complex | None = None
+    #: Period ``2 pi / omega_d`` in s.
+    period_s: float | None = None
+    #: Damped frequency in rad/s.
+    damped_frequency_per_s: float | None = None
+    #: Undamped natural frequency in rad/s.
+    undamped_frequency_per_s: float | None = None
+    #: Time to half amplitude in s.
+    time_to_half_s: float | None = None
+    #: Time to double amplitude in s.
+    time_to_double_s: float | None = None
+
+    @classmethod
+    def _from(cls, method: str, d: Mapping[str, Any]) -> "Mode":
+        vec = d.get("eigenvector")
+        ev_s = d.get("eigenvalue_per_s")
+        return cls(
+            method=method,
+            eigenvalue=_complex(d["eigenvalue"]),
+            roots=tuple(_complex(z) for z in d["roots"]),  # type: ignore[arg-type]
+            eigenvector=None if vec is None else np.array(vec, dtype=np.complex128),
+            oscillatory=bool(d["oscillatory"]),
+            divergent=bool(d["divergent"]),
+            undamped_frequency=d["undamped_frequency"],
+            damped_frequency=d["damped_frequency"],
+            damping_ratio=d["damping_ratio"],
+            time_to_half=d["time_to_half"],
+            time_to_double=d["time_to_double"],
+            eigenvalue_per_s=None if ev_s is None else _complex(ev_s),
+            period_s=d.get("period_s"),
+            damped_frequency_per_s=d.get("damped_frequency_per_s"),
+            undamped_frequency_per_s=d.get("undamped_frequency_per_s"),
+            time_to_half_s=d.get("time_to_half_s"),
+            time_to_double_s=d.get("time_to_double_s"),
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: complex numbers as ``[re, im]``, the eigenvector as six ``[re, im]`` (or None); the
+        keys of the CLI's ``--format json`` modes, plus the dimensionless frequencies and times."""
+        out: dict[str, Any] = {
+            "eigenvalue": _pair(self.eigenvalue),
+            "roots": [_pair(z) for z in self.roots],
+            "eigenvector": None
+            if self.eigenvector is None
+            else [_pair(complex(z)) for z in self.eigenvector],
+            "oscillatory": self.oscillatory,
+            "divergent": self.divergent,
+            "undamped_frequency": self.undamped_frequency,
+            "damped_frequency": self.damped_frequency,
+            "damping_ratio": self.damping_ratio,
+        }
+        if self.time_to_half is not None:
+            out["time_to_half"] = self.time_to_half
+        if self.time_to_double is not None:
+            out["time_to_double"] = self.time_to_double
+        if self.eigenvalue_per_s is not None:
+            out["eigenvalue_per_s"] = _pair(self.eigenvalue_per_s)
+            out["period_s"] = self.period_s
+            out["damped_frequency_per_s"] = self.damped_frequency_per_s
+            out["undamped_frequency_per_s"] = self.undamped_frequency_per_s
+            if self.time_to_half_s is not None:
+                out["time_to_half_s"] = self.time_to_half_s
+            if self.time_to_double_s is not None:
+                out["time_to_double_s"] = self.time_to_double_s
+        return out
+
+    def __repr__(self) -> str:
+        kind = "oscillatory" if self.oscillatory else "not oscillatory"
+        if self.divergent:
+            kind += ", divergent"
+        parts = [f"{self.method}: lambda = {_fmt_complex(self.eigenvalue)} per tau ({kind})"]
+        if self.period_s is not None:
+            parts.append(f"period {self.period_s:.2f} s")
+        if self.damping_ratio is not None:
+            parts.append(f"damping ratio {self.damping_ratio:.4f}")
+        if self.time_to_half_s is not None:
+            parts.append(f"half amplitude in {self.time_to_half_s:.1f} s")
+        if self.time_to_double_s is not None:
+            parts.append(f"double amplitude in {self.time_to_double_s:.1f} s")
+        return f"Mode({', '.join(parts)})"
+
+
+def _fmt_complex(z: complex, digits: int = 6) -> str:
+    sign = "+" if z.imag >= 0 else "-"
+    return f"{z.real:.{digits}f}{sign}{abs(z.imag):.{digits}f}i"
+
+
+@dataclass(frozen=True)
+class Ratios:
+    """The phugoid ratios of Eqs. (35)-(37), dimensionless."""
+
+    #: Stability ratio ``R_s = R_M,alpha / (R_M,alpha - R_z,alpha R_M,q)``, Eq. (35); -> 1 as C_M,alpha -> -inf.
+    stability: float
+    #: Pitch-damping ratio ``R_d = R_x,alpha R_M,q / (R_M,alpha - R_z,alpha R_M,q)``, Eq. (36).
+    pitch_damping: float
+    #: Phase-divergence ratio ``R_p = R_g R_s (R_z,alpha + R_M,q) / (R_M,alpha - R_z,alpha R_M,q)``, Eq. (37).
+    phase_divergence: float
+
+    def to_dict(self) -> dict[str, float]:
+        """``{stability, pitch_damping, phase_divergence}``."""
+        return {
+            "stability": self.stability,
+            "pitch_damping": self.pitch_damping,
+            "phase_divergence": self.phase_divergence,
+        }
+
+
+@dataclass(frozen=True)
+class DampingSplit:
+    """Phugoid damping ``-Re(lambda)`` split by origin: drag (Eq. 40), pitch (Eq. 42) and phase (Eq. 47).
+
+    Per unit tau in :attr:`Analysis.damping`, in 1/s in :attr:`Analysis.damping_per_s`. Positive damps.
+    """
+
+    #: Drag damping (Eq. 40: ``(g/V0) C_D/C_L`` in 1/s for level flight).
+    drag: float
+    #: Pitch damping (Eq. 42: ``(g/V0) R_d``).
+    pitch: float
+    #: Phase damping (Eq. 47: ``-(g/V0) R_p``), negative drives the phugoid divergent.
+    phase: float
+    #: The sum.
+    total: float
+
+    def to_dict(self) -> dict[str, float]:
+        """``{drag, pitch, phase, total}``."""
+        return {"drag": self.drag, "pitch": self.pitch, "phase": self.phase, "total": self.total}
+
+
+@dataclass(frozen=True)
+class ExactSolution:
+    """The exact solution of Eq. (1): all six eigenvalues (two rigid-body zeros, the phugoid pair, the
+    short-period pair; per unit tau), and the two modes."""
+
+    #: ``[rigid, rigid, phugoid, phugoid, short period, short period]``, per unit tau.
+    eigenvalues: np.ndarray
+    #: The phugoid (the pair with the lower undamped natural frequency).
+    phugoid: Mode
+    #: The short period.
+    short_period: Mode
+
+
+@dataclass(frozen=True, repr=False)
+class Analysis:
+    """Everything about one airplane's phugoid (the result of :meth:`Case.analyze`).
+
+    Attributes hold the exact solution of Eq. (1), every approximation that applies (by method name), why the
+    others do not, the ratios of Eqs. (35)-(37), the natural frequency of Eqs. (33)/(39) and the damping split
+    (Eq. 38 form when C_D/C_L is known, Eq. 34 form otherwise).
+    """
+
+    #: The eight derivatives of Eq. (1) (Eq. 4 for a dimensional case).
+    derivatives: dict[str, float]
+    #: C_D/C_L, or None.
+    cd_over_cl: float | None
+    #: ``{"airspeed": V0 m/s, "chord": cbar m}``, or None.
+    scales: dict[str, float] | None
+    #: The exact solution.
+    exact: ExactSolution
+    #: The approximations that apply, by method name (see :data:`phugoid.METHODS`).
+    approximations: dict[str, Mode]
+    #: Why the other methods do not apply, by method name.
+    not_applicable: dict[str, str]
+    #: Eqs. (35)-(37), or None where ``R_M,alpha - R_z,alpha R_M,q = 0``.
+    ratios: Ratios | None
+    #: Eq. (33): dimensionless undamped natural frequency ``sqrt(R_g R_za)``, or None.
+    natural_frequency: float | None
+    #: Eq. (39): ``sqrt(2) (g / V0) sqrt(R_s)`` in rad/s, or None.
+    natural_frequency_per_s: float | None
+    #: Damping split per unit tau, or None.
+    damping: DampingSplit | None
+    #: Damping split in 1/s (Eqs. 40, 42, 47), or None without scales.
+    damping_per_s: DampingSplit | None
+    #: ``"Eq. (38)"`` or ``"Eq. (34)"``: which form the damping split uses.
+    damping_form: str
+    _raw: dict[str, Any] = field(default_factory=dict, compare=False)
+
+    @classmethod
+    def _from(cls, d: Mapping[str, Any]) -> "Analysis":
+        ex = d["exact"]
+        approx = {k: Mode._from(k, v) for k, v in d["approximations"].items() if isinstance(v, dict)}
+        na = {k: v for k, v in d["approximations"].items() if isinstance(v, str)}
+
+        def split(x: Any) -> DampingSplit | None:
+            return DampingSplit(**x) if isinstance(x, dict) else None
+
+        return cls(
+            derivatives=dict(d["derivatives"]),
+            cd_over_cl=d["cd_over_cl"],
+            scales=None if d["scales"] is None else dict(d["scales"]),
+            exact=ExactSolution(
+                eigenvalues=np.array(ex["eigenvalues"], dtype=np.complex128),
+                phugoid=Mode._from("exact", ex["phugoid"]),
+                short_period=Mode._from("exact short period", ex["short_period"]),
+            ),
+            approximations=approx,
+            not_applicable=na,
+            ratios=Ratios(**d["ratios"]) if isinstance(d["ratios"], dict) else None,
+            natural_frequency=d["natural_frequency"],
+            natural_frequency_per_s=d["natural_frequency_per_s"],
+            damping=split(d["damping"]),
+            damping_per_s=split(d["damping_per_s"]),
+            damping_form=d["damping_form"],
+            _raw=dict(d),
+        )
+
+    def phugoid(self, method: str = "exact") -> Mode | None:
+        """The phugoid by ``method`` (``"exact"`` included), or None where the method does not apply."""
+        if method == "exact":
+            return self.exact.phugoid
+        if method not in _phugoid.METHODS:
+            raise ValueError(
+                f"method = {method!r}: expected one of {', '.join(_phugoid.METHODS)}"
+                + _suggest(method, _phugoid.METHODS)
+            )
+        return self.approximations.get(method)
+
+    @property
+    def modes(self) -> dict[str, Mode]:
+        """The phugoid of every method that applies, exact first, in the order of :data:`phugoid.METHODS`."""
+        out = {"exact": self.exact.phugoid}
+        out.update({m: self.approximations[m] for m in _phugoid.METHODS if m in self.approximations})
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """A JSON-ready dict laid out as the CLI's ``phugoid analyze --format json``: ``derivatives``,
+        ``cd_over_cl``, ``ratios``, ``damping`` (per tau), ``damping_per_s`` (when the scales are known),
+        ``modes`` keyed by method (a method that does not apply is absent; ``not_applicable`` says why),
+        ``short_period``, ``eigenvalues`` (all six, ``[re, im]``)."""
+        out: dict[str, Any] = {
+            "derivatives": dict(self.derivatives),
+            "cd_over_cl": self.cd_over_cl,
+            "scales": None if self.scales is None else dict(self.scales),
+            "ratios": None if self.ratios is None else self.ratios.to_dict(),
+            "natural_frequency": self.natural_frequency,
+            "natural_frequency_per_s": self.natural_frequency_per_s,
+            "damping_form": self.damping_form,
+            "damping": None if self.damping is None else self.damping.to_dict(),
+        }
+        if self.damping_per_s is not None:
+            out["damping_per_s"] = self.damping_per_s.to_dict()
+        out["modes"] = {k: m.to_dict() for k, m in self.modes.items()}
+        out["not_applicable"] = dict(self.not_applicable)
+        out["short_period"] = self.exact.short_period.to_dict()
+        out["eigenvalues"] = [_pair(complex(z)) for z in self.exact.eigenvalues]
+        return out
+
+    def __repr__(self) -> str:
+        d = self.derivatives
+        lines = ["Analysis("]
+        lines.append(
+            "  derivatives: "
+            + ", ".join(f"{k}={v:.6g}" for k, v in d.items())
+            + (f", cd_over_cl={self.cd_over_cl:.6g}" if self.cd_over_cl is not None else "")
+        )
+        if self.scales is not None:
+            lines.append(
+                f"  scales: V0 = {self.scales['airspeed']:.4g} m/s, cbar = {self.scales['chord']:.4g} m"
+            )
+        exact = self.exact.phugoid.eigenvalue
+        head = f"  {'phugoid':<20} {'eigenvalue (per tau)':>26} {'error':>9}"
+        if self.scales is not None:
+            head += f" {'period s':>9} {'damp. ratio':>11}"
+        lines.append(head)
+        for name, m in self.modes.items():
+            # Distance to the exact root relative to its magnitude, for reading the table only.
+            err = "" if name == "exact" else f"{abs(m.eigenvalue - exact) / abs(exact):9.2%}"
+            kind = "" if m.oscillatory else "  (not oscillatory)"
+            row = f"  {name:<20} {_fmt_complex(m.eigenvalue):>26} {err:>9}"
+            if self.scales is not None:
+                period = "" if m.period_s is None else f"{m.period_s:9.2f}"
+                zeta = "" if m.damping_ratio is None else f"{m.damping_ratio:11.4f}"
+                row += f" {period:>9} {zeta:>11}"
+            lines.append(row + kind)
+        for name, why in self.not_applicable.items():
+            lines.append(f"  {name:<20} not applicable: {why}")
+        sp = self.exact.short_period
+        lines.append(f"  short period (exact): {_fmt_complex(sp.eigenvalue)} per tau")
+        if self.ratios is not None:
+            r = self.ratios
+            lines.append(
+                f"  ratios: R_s = {r.stability:.6g} (Eq. 35), R_d = {r.pitch_damping:.6g} (Eq. 36), "
+                f"R_p = {r.phase_divergence:.6g} (Eq. 37)"
+            )
+        split = self.damping_per_s or self.damping
+        if split is not None:
+            unit = "1/s" if self.damping_per_s is not None else "per tau"
+            lines.append(
+                f"  damping ({unit}, {self.damping_form}): drag {split.drag:.5g}, pitch {split.pitch:.5g}, "
+                f"phase {split.phase:.5g}, total {split.total:.5g}"
+            )
+        lines.append(")")
+        return "\n".join(lines)
+
+
+def _scalar(name: str, value: Any) -> float:
+    arr = as_float_array(name, value)
+    if arr.ndim != 0 and arr.size != 1:
+        raise ValueError(
+            f"{name}: expected one number, got an array of shape {arr.shape} "
+            "(Case is one airplane; the array functions phugoid.eigenvalues(...) take arrays)"
+        )
+    return float(arr.reshape(()))
+
+
+class Case:
+    """One airplane at one flight condition, from keyword arguments in SI units.
+
+    Either the eight dimensionless derivatives of Eq. (1)::
+
+        Case(rx=-0.00071, rz=-0.00556, rm=0.0, rg=0.00278, rx_alpha=0.00030, rz_alpha=-0.03151,
+             rm_alpha=-0.00220, rm_q=-0.03212, cd_over_cl=0.050 / 0.393,   # optional, Eqs. 11 and 38
+             airspeed=54.864, chord=1.709)                                # optional, for results in s
+
+    or dimensional data, reduced by Eq. (4)::
+
+        Case(mass=1270.0, wing_area=17.19, chord=1.709, iyy=4067.6,        # kg, m^2, m, kg m^2
+             airspeed=54.864, density=1.2251,                             # m/s, kg/m^3 (or altitude=m)
+             cl=0.393, cd=0.050, cl_alpha=4.40, cd_alpha=0.35,            # (or cd0, oswald, aspect_ratio)
+             cm_alpha=-0.68, cm_q=-9.95, gravity=9.80665)                 # per rad; thrust=... optional
+
+    Alternatives: ``weight`` (N) for ``mass``; ``altitude`` (m, ISA) for ``density``; a drag polar ``cd0``,
+    ``oswald``, ``aspect_ratio`` for ``cd``, ``cd_alpha`` (C_L from trim unless ``cl`` is given); thrust
+    ``thrust`` (N), ``dthrust_dv`` (N s/m), ``thrust_angle`` (rad), ``thrust_x_offset``, ``thrust_z_offset`` (m).
+
+    The inputs are validated at once (``ValueError`` naming the argument and value).
+    """
+
+    def __init__(self, **kwargs: Any) -> None:
+        allowed = set(DERIVATIVE_ARGS) | set(DIMENSIONAL_ARGS)
+        for k in kwargs:
+            if k not in allowed:
+                raise ValueError(
+                    f"unknown argument {k!r}{_suggest(k, allowed)}: expected the derivatives "
+                    f"({', '.join(DERIVATIVE_ARGS)}) or dimensional inputs ({', '.join(DIMENSIONAL_ARGS)})"
+                )
+        self._inputs: dict[str, float] = {
+            k: _scalar(k, v) for k, v in kwargs.items() if v is not None
+        }
+        self._source: str | None = None
+        self._origin: dict[str, str] = {}
+        self._model = self._call(_phugoid.model)
+
+    def _call(self, fn: Any) -> Any:
+        try:
+            return fn({k: np.asarray(v, dtype=np.float64) for k, v in self._inputs.items()})
+        except ValueError as e:
+            if self._source is None:
+                raise
+            raise ValueError(f"{self._source}: {self._qualify(str(e))}") from None
+
+    def _qualify(self, msg: str) -> str:
+        """Argument names in ``msg`` written as the case file's ``table.key``."""
+        for arg, qual in self._origin.items():
+            msg = re.sub(rf"(?<![\w.]){re.escape(arg)}\b", qual, msg)
+        return msg
+
+    @classmethod
+    def from_toml(cls, path: str | os.PathLike[str]) -> "Case":
+        """A case from a TOML case file of the CLI (``phugoid analyze CASE.toml``), SI units.
+
+        Either ``[derivatives]`` (``rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q``, optional
+        ``cd_over_cl``), or ``[aircraft]`` (``mass`` or ``weight``, ``wing_area``, ``chord``, ``iyy``),
+        ``[condition]`` (``airspeed``, ``density`` or ``altitude``, optional ``gravity``), ``[aero]`` (``cl, cd,
+        cl_alpha, cd_alpha, cm_alpha, cm_q``, or ``cd0, oswald, aspect_ratio`` for a drag polar) and optional
+        ``[thrust]`` (``thrust, dthrust_dv, angle, x_offset, z_offset``). Unknown tables or keys, values that
+        are not numbers and TOML syntax errors (with line and column) are ``ValueError`` naming the file.
+        """
+        name = os.fspath(path)
+        try:
+            with open(name, "rb") as f:
+                data = tomllib.load(f)
+        except tomllib.TOMLDecodeError as e:
+            raise ValueError(f"{name}: not valid TOML: {e}") from None
+        except UnicodeDecodeError as e:
+            raise ValueError(f"{name}: not valid TOML (not UTF-8: {e})") from None
+        return cls._from_tables(data, name)
+
+    @classmethod
+    def from_toml_str(cls, text: str, source: str = "<string>") -> "Case":
+        """As :meth:`from_toml`, from the text of a case file."""
+        try:
+            data = tomllib.loads(text.lstrip("\ufeff"))
+        except tomllib.TOMLDecodeError as e:
+            raise ValueError(f"{source}: not valid TOML: {e}") from None
+        return cls._from_tables(data, source)
+
+    @classmethod
+    def _from_tables(cls, data: Mapping[str, Any], source: str) -> "Case":
+        if not data:
+            raise ValueError(
+                f"{source}: empty case file: expected a [derivatives] table, or [aircraft], [condition] "
+                "and [aero]"
+            )
+        for t, v in data.items():
+            if t not in TOML_TABLES:
+                raise ValueError(
+                    f"{source}: unknown table or key {t!r}{_suggest(t, TOML_TABLES)}: expected "
+                    f"{', '.join('[' + k + ']' for k in TOML_TABLES)}"
+                )
+            if not isinstance(v, dict):
+                raise ValueError(f"{source}: {t} = {v!r}: expected a table [{t}]")
+        if "derivatives" in data and len(data) > 1:
+            others = ", ".join(f"[{t}]" for t in data if t != "derivatives")
+            raise ValueError(
+                f"{source}: give [derivatives] or the dimensional tables, not both (found {others})"
+            )
+        if "derivatives" not in data:
+            for t in ("aircraft", "condition", "aero"):
+                if t not in data:
+                    raise ValueError(f"{source}: missing table [{t}]")
+        kwargs: dict[str, float] = {}
+        origin: dict[str, str] = {}
+        for t, table in data.items():
+            keys = TOML_TABLES[t]
+            for k, v in table.items():
+                if k not in keys:
+                    raise ValueError(
+                        f"{source}: unknown key {t}.{k}{_suggest(k, keys)}: expected one of "
+                        f"{', '.join(keys)}"
+                    )
+                if isinstance(v, bool) or not isinstance(v, (int, float)):
+                    raise ValueError(f"{source}: {t}.{k} = {v!r}: expected a number")
+                kwargs[keys[k]] = float(v)
+        for t, keys in TOML_TABLES.items():
+            if t in data or t == "derivatives":
+                for k, arg in keys.items():
+                    origin[arg] = f"{t}.{k}"
+        case = cls.__new__(cls)
+        case._inputs = kwargs
+        case._source = source
+        case._origin = origin
+        case._model = case._call(_phugoid.model)
+        return case
+
+    @classmethod
+    def paper(cls) -> "Case":
+        """The paper's Results example: its printed derivatives, C_D/C_L = 0.050/0.393, V0 = 54.864 m/s and
+        cbar = 1.709 m."""
+        return cls(**_phugoid.example("paper"))
+
+    @classmethod
+    def mechanics_of_flight(cls) -> "Case":
+        """The dimensional airplane behind the paper's Results (Phillips, *Mechanics of Flight*: W = 2800 lbf,
+        S = 185 ft^2, b = 33 ft, I_yy = 3000 slug ft^2, sea level, 180 ft/s, C_L = 0.393), in SI units."""
+        return cls(**_phugoid.example("mechanics_of_flight"))
+
+    @property
+    def form(self) -> str:
+        """``"derivatives"`` or ``"dimensional"``."""
+        return "derivatives" if "rx" in self._inputs else "dimensional"
+
+    @property
+    def inputs(self) -> dict[str, float]:
+        """The keyword arguments this case was built from (SI)."""
+        return dict(self._inputs)
+
+    @property
+    def derivatives(self) -> dict[str, float]:
+        """The eight derivatives of Eq. (1), by Eq. (4) for a dimensional case."""
+        return dict(self._model["derivatives"])
+
+    @property
+    def cd_over_cl(self) -> float | None:
+        """C_D/C_L (dimensionless), or None when not known."""
+        return self._model["cd_over_cl"]
+
+    @property
+    def scales(self) -> dict[str, float] | None:
+        """The reference scales of Eq. (3), ``{"airspeed": V0 m/s, "chord": cbar m}``, or None."""
+        s = self._model["scales"]
+        return None if s is None else dict(s)
+
+    def analyze(self) -> Analysis:
+        """The exact phugoid and short period of Eq. (1), every approximation, the ratios of Eqs. (35)-(37)
+        and the damping split (Eqs. 40-47); see :class:`Analysis`."""
+        return Analysis._from(self._call(_phugoid.analyze))
+
+    def to_dict(self) -> dict[str, float]:
+        """The inputs as a dict (``Case(**case.to_dict())`` rebuilds the case)."""
+        return dict(self._inputs)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Case) and other._inputs == self._inputs
+
+    def __hash__(self) -> int:
+        return hash(tuple(sorted(self._inputs.items())))
+
+    def __repr__(self) -> str:
+        args = ", ".join(f"{k}={v!r}" for k, v in self._inputs.items())
+        return f"Case({args})"
+

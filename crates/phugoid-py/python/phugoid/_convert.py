@@ -1,0 +1,85 @@
+"""Argument conversion for the array functions: anything array-like and real becomes a float64 array.
+
+numpy would turn ``None`` into NaN, a list holding ``None`` into an object array, and a string into a
+string array. Each of these is a mistake to report, not a value to compute with, so it is a ``ValueError``
+naming the argument, the value and (inside an array) its index. Integer, unsigned and every float dtype are
+converted; non-contiguous arrays are passed as they are (the extension reads any strides).
+"""
+
+from __future__ import annotations
+
+import numbers
+from typing import Any
+
+import numpy as np
+
+#: Standard gravity, m/s^2 (the core's default).
+STANDARD_GRAVITY = 9.80665
+
+
+def _index(idx: tuple[int, ...]) -> str:
+    return "[" + ", ".join(str(int(i)) for i in idx) + "]" if idx else ""
+
+
+def as_float_array(name: str, value: Any) -> np.ndarray:
+    """``value`` as a float64 array, or a ``ValueError`` naming ``name`` when it is not real numbers."""
+    if value is None:
+        raise ValueError(f"{name} = None: expected a number or an array of numbers")
+    if isinstance(value, (str, bytes)):
+        raise ValueError(f"{name} = {value!r}: expected a number or an array of numbers")
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError) as e:  # ragged nested lists, objects numpy cannot hold
+        raise ValueError(f"{name}: not an array of numbers ({e})") from None
+    kind = arr.dtype.kind
+    if kind in "iuf":
+        # No copy when it already is float64 (whatever its strides).
+        return np.asarray(arr, dtype=np.float64)
+    if kind == "O":
+        flat = arr.reshape(-1)
+        for i, x in enumerate(flat):
+            if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+                where = _index(np.unravel_index(i, arr.shape)) if arr.ndim else ""
+                raise ValueError(f"{name}{where} = {x!r}: expected a real number")
+        return arr.astype(np.float64)
+    what = {
+        "b": "booleans",
+        "c": "complex numbers",
+        "U": "strings",
+        "S": "bytes",
+        "M": "datetimes",
+        "m": "timedeltas",
+    }.get(kind, f"dtype {arr.dtype}")
+    if arr.size and kind in "USc":
+        first = arr.reshape(-1)[0]
+        where = _index(np.unravel_index(0, arr.shape)) if arr.ndim else ""
+        raise ValueError(f"{name}{where} = {first!r}: expected a real number, got {what}")
+    raise ValueError(f"{name}: expected real numbers, got {what} (dtype {arr.dtype})")
+
+
+def inputs(**kwargs: Any) -> dict[str, np.ndarray]:
+    """The given (not ``None``) keyword arguments as float64 arrays, in order."""
+    return {k: as_float_array(k, v) for k, v in kwargs.items() if v is not None}
+
+
+def check_threads(threads: Any) -> int | None:
+    """``threads`` as ``None`` or an int >= 1."""
+    if threads is None:
+        return None
+    if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, numbers.Integral):
+        raise ValueError(f"threads = {threads!r}: expected None or an integer >= 1")
+    if threads < 1:
+        raise ValueError(f"threads = {threads}: expected None or an integer >= 1")
+    return int(threads)
+
+
+def check_method(method: Any) -> str:
+    """``method`` as a method name (validated by the extension)."""
+    if not isinstance(method, str):
+        raise ValueError(f"method = {method!r}: expected a method name (a string)")
+    return method
+
+
+def scalar_or_array(a: np.ndarray) -> Any:
+    """A 0-d result as a numpy scalar, as numpy's ufuncs return it; arrays as they are."""
+    return a[()] if a.ndim == 0 else a

@@ -1,0 +1,297 @@
+//! Which arguments describe an airplane, and the core [`CaseSpec`] they make at one point.
+//!
+//! Two forms, as in the CLI's case files: the eight dimensionless derivatives of Eq. (1) (optionally with
+//! C_D/C_L, and V0 and cbar for results in seconds), or dimensional SI data reduced by Eq. (4) in the core
+//! (mass or weight; density or ISA altitude; C_L, C_D, C_D,alpha or a drag polar trimmed by the core; optional
+//! thrust). Nothing here computes: the values are handed to the core's types, which validate them.
+
+use crate::inputs::Inputs;
+use phugoid_core::case::STANDARD_GRAVITY;
+use phugoid_core::units::{
+    KilogramSquareMeters, Kilograms, KilogramsPerCubicMeter, Meters, MetersPerSecond,
+    MetersPerSecondSquared, NewtonSecondsPerMeter, Newtons, Radians, SquareMeters,
+};
+use phugoid_core::{
+    Air, Airplane, CaseSpec, Derivatives, DimensionalSpec, DragPolar, InputError, LiftDrag, Model,
+    ReferenceScales, Thrust,
+};
+use pyo3::exceptions::PyValueError;
+use pyo3::PyErr;
+
+/// Every argument name of the dimensional form.
+pub const DIMENSIONAL_NAMES: [&str; 24] = [
+    "mass",
+    "weight",
+    "wing_area",
+    "chord",
+    "iyy",
+    "airspeed",
+    "density",
+    "altitude",
+    "gravity",
+    "cl",
+    "cd",
+    "cd_alpha",
+    "cd0",
+    "oswald",
+    "aspect_ratio",
+    "cl_alpha",
+    "cm_alpha",
+    "cm_q",
+    "thrust",
+    "dthrust_dv",
+    "thrust_angle",
+    "thrust_x_offset",
+    "thrust_z_offset",
+    "cd_over_cl",
+];
+
+/// Column indices of the derivative form.
+pub struct DerivativeColumns {
+    d: [usize; 8],
+    cd_over_cl: Option<usize>,
+    scales: Option<(usize, usize)>,
+}
+
+/// Column indices of the dimensional form.
+pub struct DimensionalColumns {
+    mass: Result<usize, usize>,
+    wing_area: usize,
+    chord: usize,
+    iyy: usize,
+    airspeed: usize,
+    air: Result<usize, usize>,
+    gravity: Option<usize>,
+    lift_drag: LiftColumns,
+    cl_alpha: usize,
+    cm_alpha: usize,
+    cm_q: usize,
+    thrust: Option<[Option<usize>; 5]>,
+}
+
+enum LiftColumns {
+    Given {
+        cl: usize,
+        cd: usize,
+        cd_alpha: usize,
+    },
+    Polar {
+        cd0: usize,
+        oswald: usize,
+        aspect_ratio: usize,
+        cl: Option<usize>,
+    },
+}
+
+/// The form of one call's arguments.
+pub enum Form {
+    /// Eq. (1) from the eight derivatives.
+    Derivatives(DerivativeColumns),
+    /// Eq. (4) from dimensional data.
+    Dimensional(DimensionalColumns),
+}
+
+fn err(msg: String) -> PyErr {
+    PyValueError::new_err(msg)
+}
+
+impl Form {
+    /// The form of `inputs`: derivatives when `rx` is among them, dimensional otherwise. Missing,
+    /// conflicting and unknown names are `ValueError`s.
+    pub fn of(inputs: &Inputs<'_>) -> Result<Self, PyErr> {
+        let get = |n: &str| inputs.index_of(n);
+        let need = |n: &str, form: &str| {
+            get(n).ok_or_else(|| err(format!("missing argument {n} (needed by the {form} form)")))
+        };
+        if inputs
+            .names
+            .iter()
+            .any(|n| Derivatives::NAMES.contains(&n.as_str()))
+        {
+            let allowed = |n: &str| {
+                Derivatives::NAMES.contains(&n) || matches!(n, "cd_over_cl" | "airspeed" | "chord")
+            };
+            if let Some(bad) = inputs.names.iter().find(|n| !allowed(n)) {
+                return Err(err(format!(
+                    "argument {bad} does not belong with the dimensionless derivatives (rx, rz, rm, rg, \
+                     rx_alpha, rz_alpha, rm_alpha, rm_q, cd_over_cl, airspeed, chord)"
+                )));
+            }
+            let mut d = [0; 8];
+            for (slot, name) in d.iter_mut().zip(Derivatives::NAMES) {
+                *slot = need(name, "derivative")?;
+            }
+            let scales = match (get("airspeed"), get("chord")) {
+                (Some(v), Some(c)) => Some((v, c)),
+                (None, None) => None,
+                _ => {
+                    return Err(err(
+                        "airspeed and chord go together (they convert 1/tau into 1/s, Eq. 3)"
+                            .into(),
+                    ))
+                }
+            };
+            return Ok(Form::Derivatives(DerivativeColumns {
+                d,
+                cd_over_cl: get("cd_over_cl"),
+                scales,
+            }));
+        }
+
+        if let Some(bad) = inputs
+            .names
+            .iter()
+            .find(|n| !DIMENSIONAL_NAMES.contains(&n.as_str()) || n.as_str() == "cd_over_cl")
+        {
+            return Err(err(format!(
+                "unknown argument {bad}: expected the derivatives (rx, ..., rm_q) or dimensional \
+                 inputs ({})",
+                DIMENSIONAL_NAMES[..23].join(", ")
+            )));
+        }
+        let one_of = |a: &str, b: &str| match (get(a), get(b)) {
+            (Some(i), None) => Ok(Ok(i)),
+            (None, Some(j)) => Ok(Err(j)),
+            (Some(_), Some(_)) => Err(err(format!("give {a} or {b}, not both"))),
+            (None, None) => Err(err(format!("missing argument: {a} or {b}"))),
+        };
+        let dim = "dimensional";
+        let given = ["cl", "cd", "cd_alpha"].map(get);
+        let polar = ["cd0", "oswald", "aspect_ratio"].map(get);
+        let lift_drag = if polar.iter().any(Option::is_some) {
+            if given[1].is_some() || given[2].is_some() {
+                return Err(err(
+                    "give cd and cd_alpha, or a drag polar (cd0, oswald, aspect_ratio), not both"
+                        .into(),
+                ));
+            }
+            LiftColumns::Polar {
+                cd0: need("cd0", "drag-polar")?,
+                oswald: need("oswald", "drag-polar")?,
+                aspect_ratio: need("aspect_ratio", "drag-polar")?,
+                cl: given[0],
+            }
+        } else {
+            LiftColumns::Given {
+                cl: need("cl", dim)?,
+                cd: need("cd", dim)?,
+                cd_alpha: need("cd_alpha", dim)?,
+            }
+        };
+        let thrust_cols = [
+            "thrust",
+            "dthrust_dv",
+            "thrust_angle",
+            "thrust_x_offset",
+            "thrust_z_offset",
+        ]
+        .map(get);
+        Ok(Form::Dimensional(DimensionalColumns {
+            mass: one_of("mass", "weight")?,
+            wing_area: need("wing_area", dim)?,
+            chord: need("chord", dim)?,
+            iyy: need("iyy", dim)?,
+            airspeed: need("airspeed", dim)?,
+            air: one_of("density", "altitude")?,
+            gravity: get("gravity"),
+            lift_drag,
+            cl_alpha: need("cl_alpha", dim)?,
+            cm_alpha: need("cm_alpha", dim)?,
+            cm_q: need("cm_q", dim)?,
+            thrust: thrust_cols
+                .iter()
+                .any(Option::is_some)
+                .then_some(thrust_cols),
+        }))
+    }
+
+    /// True when results in seconds are possible (the reference scales V0, cbar are known).
+    pub fn has_scales(&self) -> bool {
+        match self {
+            Form::Derivatives(c) => c.scales.is_some(),
+            Form::Dimensional(_) => true,
+        }
+    }
+
+    /// The core's case at flat point `i`.
+    pub fn spec(&self, inputs: &Inputs<'_>, i: usize) -> Result<CaseSpec, InputError> {
+        let at = |k: usize| inputs.columns[k].at(i);
+        match self {
+            Form::Derivatives(c) => Ok(CaseSpec::Derivatives(Model {
+                derivatives: Derivatives::from_array(c.d.map(at)),
+                cd_over_cl: c.cd_over_cl.map(at),
+                scales: c.scales.map(|(v, ch)| ReferenceScales {
+                    airspeed: MetersPerSecond(at(v)),
+                    chord: Meters(at(ch)),
+                }),
+            })),
+            Form::Dimensional(c) => {
+                let gravity = MetersPerSecondSquared(c.gravity.map_or(STANDARD_GRAVITY, at));
+                let wing_area = SquareMeters(at(c.wing_area));
+                let chord = Meters(at(c.chord));
+                let iyy = KilogramSquareMeters(at(c.iyy));
+                let airplane = match c.mass {
+                    Ok(m) => Airplane {
+                        mass: Kilograms(at(m)),
+                        wing_area,
+                        chord,
+                        iyy,
+                    },
+                    Err(w) => {
+                        Airplane::from_weight(Newtons(at(w)), gravity, wing_area, chord, iyy)?
+                    }
+                };
+                let air = match c.air {
+                    Ok(rho) => Air::Density(KilogramsPerCubicMeter(at(rho))),
+                    Err(h) => Air::Altitude(Meters(at(h))),
+                };
+                let lift_drag = match c.lift_drag {
+                    LiftColumns::Given { cl, cd, cd_alpha } => LiftDrag::Given {
+                        cl: at(cl),
+                        cd: at(cd),
+                        cd_alpha: at(cd_alpha),
+                    },
+                    LiftColumns::Polar {
+                        cd0,
+                        oswald,
+                        aspect_ratio,
+                        cl,
+                    } => LiftDrag::Polar {
+                        polar: DragPolar {
+                            cd0: at(cd0),
+                            oswald: at(oswald),
+                            aspect_ratio: at(aspect_ratio),
+                        },
+                        cl: cl.map(at),
+                    },
+                };
+                let thrust = c.thrust.map(|t| {
+                    let v = t.map(|k| k.map_or(0.0, at));
+                    Thrust {
+                        thrust: Newtons(v[0]),
+                        dthrust_dv: NewtonSecondsPerMeter(v[1]),
+                        angle: Radians(v[2]),
+                        x_offset: Meters(v[3]),
+                        z_offset: Meters(v[4]),
+                    }
+                });
+                Ok(CaseSpec::Dimensional(DimensionalSpec {
+                    airplane,
+                    airspeed: MetersPerSecond(at(c.airspeed)),
+                    air,
+                    gravity,
+                    lift_drag,
+                    cl_alpha: at(c.cl_alpha),
+                    cm_alpha: at(c.cm_alpha),
+                    cm_q: at(c.cm_q),
+                    thrust,
+                }))
+            }
+        }
+    }
+
+    /// The validated model at flat point `i` (Eq. 4 applied by the core for the dimensional form).
+    pub fn model(&self, inputs: &Inputs<'_>, i: usize) -> Result<Model, InputError> {
+        self.spec(inputs, i)?.model()
+    }
+}
