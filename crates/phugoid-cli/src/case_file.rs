@@ -114,17 +114,12 @@ pub struct RawCase {
 pub enum CaseError {
     /// A required value is absent (its dotted name).
     Missing(&'static str, &'static str),
+    /// A required table of a dimensional case is absent (its name).
+    MissingTable(&'static str),
     /// Two values that exclude each other are both given (or a required table is absent).
     Structure(String),
     /// A value outside its domain (the core's check).
     Input(InputError),
-}
-
-impl CaseError {
-    /// True for errors that depend on which fields are present, not on their values.
-    pub fn is_structural(&self) -> bool {
-        !matches!(self, CaseError::Input(_))
-    }
 }
 
 impl fmt::Display for CaseError {
@@ -133,6 +128,10 @@ impl fmt::Display for CaseError {
             CaseError::Missing(field, expected) => {
                 write!(f, "{field} is missing: expected {expected}")
             }
+            CaseError::MissingTable(name) => write!(
+                f,
+                "table [{name}] is missing: a dimensional case needs [aircraft], [condition] and [aero]"
+            ),
             CaseError::Structure(msg) => f.write_str(msg),
             CaseError::Input(e) => write!(f, "{e}"),
         }
@@ -169,13 +168,11 @@ impl RawCase {
     }
 
     fn dimensional_spec(&self) -> Result<CaseSpec, CaseError> {
-        let table = |present: bool, name: &str| {
+        let table = |present: bool, name: &'static str| {
             if present {
                 Ok(())
             } else {
-                Err(CaseError::Structure(format!(
-                    "table [{name}] is missing: a dimensional case needs [aircraft], [condition] and [aero]"
-                )))
+                Err(CaseError::MissingTable(name))
             }
         };
         table(self.aircraft.is_some(), "aircraft")?;
@@ -465,17 +462,6 @@ impl Form {
         match self {
             Form::Derivatives => DERIVATIVE_COLUMNS.iter().position(|c| *c == name),
             Form::Dimensional => DIMENSIONAL_COLUMNS.iter().position(|(_, c)| *c == name),
-        }
-    }
-
-    /// The dotted name of a slot (`aero.cl`, `derivatives.rx`).
-    pub fn dotted(self, slot: usize) -> String {
-        match self {
-            Form::Derivatives => format!("derivatives.{}", DERIVATIVE_COLUMNS[slot]),
-            Form::Dimensional => {
-                let (t, k) = DIMENSIONAL_COLUMNS[slot];
-                format!("{t}.{k}")
-            }
         }
     }
 }
