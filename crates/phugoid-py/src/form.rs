@@ -5,7 +5,9 @@
 //! (mass or weight; density or ISA altitude; C_L, C_D, C_D,alpha or a drag polar trimmed by the core; optional
 //! thrust). Nothing here computes: the values are handed to the core's types, which validate them.
 
-use crate::inputs::Inputs;
+use crate::inputs::{Column, Inputs};
+use crate::parallel;
+use phugoid_core::batch;
 use phugoid_core::case::STANDARD_GRAVITY;
 use phugoid_core::units::{
     KilogramSquareMeters, Kilograms, KilogramsPerCubicMeter, Meters, MetersPerSecond,
@@ -17,6 +19,7 @@ use phugoid_core::{
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::PyErr;
+use std::borrow::Cow;
 
 /// Every argument name of the dimensional form.
 pub const DIMENSIONAL_NAMES: [&str; 24] = [
@@ -293,5 +296,100 @@ impl Form {
     /// The validated model at flat point `i` (Eq. 4 applied by the core for the dimensional form).
     pub fn model(&self, inputs: &Inputs<'_>, i: usize) -> Result<Model, InputError> {
         self.spec(inputs, i)?.model()
+    }
+}
+
+/// The columns of the core's batch entry point: the eight derivatives, C_D/C_L and the reference scales,
+/// one value per point (borrowed from numpy where they already are, otherwise filled).
+pub struct Soa<'a> {
+    d: [Cow<'a, [f64]>; 8],
+    cd_over_cl: Option<Cow<'a, [f64]>>,
+    scales: Option<[Cow<'a, [f64]>; 2]>,
+}
+
+impl<'a> Soa<'a> {
+    /// The derivative columns for [`phugoid_core::batch`].
+    pub fn columns(&self) -> Result<batch::DerivativeColumns<'_>, InputError> {
+        batch::DerivativeColumns::new([
+            &self.d[0], &self.d[1], &self.d[2], &self.d[3], &self.d[4], &self.d[5], &self.d[6],
+            &self.d[7],
+        ])
+    }
+
+    /// C_D/C_L per point, when known.
+    pub fn cd_over_cl(&self) -> Option<&[f64]> {
+        self.cd_over_cl.as_deref()
+    }
+
+    /// `(V0, cbar)` per point, when known.
+    pub fn scales(&self) -> Option<(&[f64], &[f64])> {
+        self.scales.as_ref().map(|[v, c]| (&v[..], &c[..]))
+    }
+}
+
+/// A column as one value per point.
+fn expand<'a>(c: &'a Column<'_>, n: usize) -> Cow<'a, [f64]> {
+    match c {
+        Column::Scalar(x) => Cow::Owned(vec![*x; n]),
+        Column::Values(v) => Cow::Borrowed(&v[..]),
+    }
+}
+
+impl Form {
+    /// The batch columns of every point. For the derivative form these are the inputs themselves (the core
+    /// validates each point and marks the invalid ones); for the dimensional form the core's Eq. (4) runs
+    /// here point by point (validating), in parallel unless `serial`. Errors are `(flat index, error)`.
+    pub fn soa<'a>(
+        &self,
+        inputs: &'a Inputs<'_>,
+        serial: bool,
+    ) -> Result<Soa<'a>, (usize, InputError)> {
+        let n = inputs.len();
+        match self {
+            Form::Derivatives(c) => Ok(Soa {
+                d: c.d.map(|k| expand(&inputs.columns[k], n)),
+                cd_over_cl: c.cd_over_cl.map(|k| expand(&inputs.columns[k], n)),
+                scales: c.scales.map(|(v, ch)| {
+                    [
+                        expand(&inputs.columns[v], n),
+                        expand(&inputs.columns[ch], n),
+                    ]
+                }),
+            }),
+            Form::Dimensional(c) => {
+                // Point-major first (one chunked parallel pass through the core), then one column each.
+                const W: usize = 9;
+                let mut rows = vec![0.0; W * n];
+                let mut unit = vec![(); n];
+                let mut st = vec![0u8; n];
+                parallel::for_chunks(
+                    &mut unit,
+                    &mut rows,
+                    W,
+                    &mut st,
+                    serial,
+                    |start, _, rows, _| {
+                        for (j, row) in rows.chunks_exact_mut(W).enumerate() {
+                            let i = start + j;
+                            let model = self.model(inputs, i).map_err(|e| (i, e))?;
+                            row[..8].copy_from_slice(&model.derivatives.to_array());
+                            row[8] = model.cd_over_cl.unwrap_or(f64::NAN);
+                        }
+                        Ok(())
+                    },
+                )?;
+                let column = |k: usize| -> Cow<'a, [f64]> {
+                    Cow::Owned(rows.iter().skip(k).step_by(W).copied().collect())
+                };
+                Ok(Soa {
+                    d: [0, 1, 2, 3, 4, 5, 6, 7].map(column),
+                    cd_over_cl: Some(column(8)),
+                    scales: Some([
+                        expand(&inputs.columns[c.airspeed], n),
+                        expand(&inputs.columns[c.chord], n),
+                    ]),
+                })
+            }
+        }
     }
 }

@@ -5,10 +5,11 @@
 //! - broadcast the named float64 arrays the Python layer passes (numpy's rules, any strides, empty allowed);
 //! - for each point, hand the values to the core's own types ([`phugoid_core::CaseSpec`]), which validate them
 //!   and reduce dimensional data by Eq. (4);
-//! - call the core ([`phugoid_core::estimate`], [`phugoid_core::exact::solve`], [`phugoid_core::Analysis`]) in
-//!   rayon chunks inside `py.detach`, optionally in a pool of `threads` threads;
+//! - call the core's structure-of-arrays entry point ([`phugoid_core::batch`]: the structured exact solver
+//!   with its generic fallback, every approximation) inside `py.detach`, optionally in a pool of `threads`
+//!   threads, and [`phugoid_core::Analysis`] for one airplane;
 //! - map the core's [`phugoid_core::InputError`] to `ValueError` naming the argument, its value and its index,
-//!   and the core's "not applicable"/"not oscillatory" results to NaN plus a status code.
+//!   and the core's "not applicable"/"not oscillatory" statuses to NaN plus the status code.
 //!
 //! Python-facing documentation (units, equation numbers) lives in `python/phugoid/__init__.py` and
 //! `_phugoid.pyi`; these functions are private to the package.
@@ -22,106 +23,34 @@ use form::Form;
 use inputs::Inputs;
 use numpy::ndarray::{ArrayViewD, IxDyn};
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
-use phugoid_core::approx::NotApplicable;
-use phugoid_core::{exact, Analysis, Complex64, Error, InputError, Method, Model, PerTau, Roots};
+use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::units::{Meters, MetersPerSecond};
+use phugoid_core::{Analysis, Complex64, Error, Method, Model, PerTau, ReferenceScales};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// Status codes of the array functions, one byte per point. `OSCILLATORY` is the only one with a finite
-/// eigenvalue; every other code comes with NaN+NaNj.
+/// Status codes of the array functions, one byte per point: the core's [`batch::status`] codes. Only
+/// `OSCILLATORY` comes with a finite eigenvalue; everything else is NaN+NaNj.
 pub mod status {
-    /// A complex pair: the eigenvalue is given.
-    pub const OSCILLATORY: u8 = 0;
-    /// The pair is two real roots (no phugoid oscillation).
-    pub const NOT_OSCILLATORY: u8 = 1;
-    /// The method needs C_D/C_L (Eqs. 11, 38) and none was given.
-    pub const NEEDS_CD_OVER_CL: u8 = 2;
-    /// A denominator of the closed form vanishes (e.g. R_M,alpha - R_z,alpha R_M,q = 0).
-    pub const SINGULAR: u8 = 3;
-    /// R_g R_za < 0 in Eq. (33): no natural frequency (statically unstable).
-    pub const NO_NATURAL_FREQUENCY: u8 = 4;
-    /// The exact eigen-solver did not converge or gave no eigenvector.
-    pub const SOLVER_FAILED: u8 = 5;
-    /// Names, indexed by code.
-    pub const NAMES: [&str; 6] = [
-        "oscillatory",
-        "not_oscillatory",
-        "needs_cd_over_cl",
-        "singular",
-        "no_natural_frequency",
-        "solver_failed",
-    ];
+    pub use phugoid_core::batch::status::{
+        INVALID_INPUT, NOT_APPLICABLE, OSCILLATORY, REAL, SOLVER_FAILED,
+    };
+    /// Names, indexed by code (the core's [`phugoid_core::batch::status::name`]).
+    pub fn names() -> Vec<&'static str> {
+        (0..=SOLVER_FAILED)
+            .map(phugoid_core::batch::status::name)
+            .collect()
+    }
 }
 
 const NAN: Complex64 = Complex64::new(f64::NAN, f64::NAN);
 
-fn not_applicable_status(why: &NotApplicable) -> u8 {
-    match why {
-        NotApplicable::NeedsDragToLift => status::NEEDS_CD_OVER_CL,
-        NotApplicable::Singular(_) => status::SINGULAR,
-        NotApplicable::NoNaturalFrequency => status::NO_NATURAL_FREQUENCY,
-    }
-}
-
-/// The upper-half-plane eigenvalue of `roots`, or NaN and the status saying why not.
-fn oscillatory(roots: &Roots) -> (Complex64, u8) {
-    match roots.oscillatory() {
-        Some(l) => (l.0, status::OSCILLATORY),
-        None => (NAN, status::NOT_OSCILLATORY),
-    }
-}
-
 /// Which exact mode `exact()` returns.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, PartialEq)]
 enum ExactMode {
     Phugoid,
     ShortPeriod,
-}
-
-/// The exact solution at one point: the mode's eigenvalue and eigenvector, or NaN and why not. An input the
-/// core rejects is an error; a solver failure is a status.
-fn exact_point(
-    model: &Model,
-    which: ExactMode,
-) -> Result<(Complex64, Option<[Complex64; 6]>, u8), InputError> {
-    match exact::solve(&model.derivatives) {
-        Ok(sol) => {
-            let m = match which {
-                ExactMode::Phugoid => sol.phugoid,
-                ExactMode::ShortPeriod => sol.short_period,
-            };
-            let (ev, st) = oscillatory(&m.roots);
-            if st != status::OSCILLATORY {
-                return Ok((NAN, None, st));
-            }
-            match m.eigenvector {
-                Some(v) => Ok((ev, Some([v[0], v[1], v[2], v[3], v[4], v[5]]), st)),
-                None => Ok((NAN, None, status::SOLVER_FAILED)),
-            }
-        }
-        Err(Error::Input(e)) => Err(e),
-        Err(Error::NoConvergence { .. }) => Ok((NAN, None, status::SOLVER_FAILED)),
-    }
-}
-
-/// The phugoid eigenvalue by `method` at one point, or NaN and why not.
-fn phugoid_point(method: Method, model: &Model) -> Result<(Complex64, u8), InputError> {
-    if method == Method::Exact {
-        return exact_point(model, ExactMode::Phugoid).map(|(ev, _, st)| (ev, st));
-    }
-    Ok(match phugoid_core::estimate(method, model) {
-        Ok(sol) => oscillatory(&sol.roots),
-        Err(why) => (NAN, not_applicable_status(&why)),
-    })
-}
-
-/// `lambda` per unit tau in 1/s through the point's reference scales (Eq. 3), when asked.
-fn convert(lambda: Complex64, model: &Model, per_second: bool) -> Complex64 {
-    match (per_second, model.scales) {
-        (true, Some(s)) if lambda.re.is_finite() => s.per_second(PerTau(lambda)).0,
-        _ => lambda,
-    }
 }
 
 /// The dict of arrays from Python, as names and borrowed float64 arrays.
@@ -166,6 +95,115 @@ fn output<'py, T: numpy::Element>(
     PyArray1::from_vec(py, v).reshape(IxDyn(shape))
 }
 
+/// The results of one batch call, per point.
+struct Batch {
+    ev: Vec<Complex64>,
+    vectors: Option<Vec<Complex64>>,
+    status: Vec<u8>,
+}
+
+/// Validate and evaluate every point: the columns of the core's structure-of-arrays entry point
+/// ([`form::Soa`]), [`batch::exact_modes`] or [`batch::approx_phugoid`], then the upper-half-plane eigenvalue
+/// (NaN unless oscillatory), in 1/s when asked.
+fn run_batch(
+    inputs: &Inputs<'_>,
+    form: &Form,
+    method: Method,
+    mode: ExactMode,
+    vectors: bool,
+    per_second: bool,
+    serial: bool,
+) -> PyResult<Batch> {
+    let n = inputs.len();
+    let soa = form
+        .soa(inputs, serial)
+        .map_err(|(i, e)| inputs.locate(i, &e))?;
+    let cols = soa
+        .columns()
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let mut re = vec![0.0; n];
+    let mut im = vec![0.0; n];
+    let mut st = vec![0u8; n];
+    let mut vec = vectors.then(|| vec![NAN; 6 * n]);
+    let options = BatchOptions {
+        // Inside our own pool (or the global one) the core's "global pool" is the installed one.
+        threads: serial.then_some(1),
+        ..BatchOptions::default()
+    };
+    let out = ModeOutput {
+        re: &mut re,
+        im: &mut im,
+        status: &mut st,
+        vector: vec.as_deref_mut(),
+    };
+    let done = match (method, mode) {
+        (Method::Exact, ExactMode::ShortPeriod) => {
+            let (mut pr, mut pi, mut ps) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
+            let ph = ModeOutput {
+                re: &mut pr,
+                im: &mut pi,
+                status: &mut ps,
+                vector: None,
+            };
+            batch::exact_modes(&cols, ph, Some(out), &options)
+        }
+        (Method::Exact, ExactMode::Phugoid) => batch::exact_phugoid(&cols, out, &options),
+        (m, _) => batch::approx_phugoid(m, &cols, soa.cd_over_cl(), out, &options),
+    };
+    done.map_err(|e| PyValueError::new_err(e.to_string()))?;
+    // The core marks invalid points; the first one is reported with its argument, value and index.
+    if let Some(i) = st.iter().position(|&s| s == status::INVALID_INPUT) {
+        return Err(match form.model(inputs, i) {
+            Err(e) => inputs.locate(i, &e),
+            Ok(_) => PyValueError::new_err(format!("point {i}: invalid input")),
+        });
+    }
+    let mut ev = vec![NAN; n];
+    let mut unit = vec![(); n];
+    let scales = soa.scales();
+    parallel::for_chunks(
+        &mut ev,
+        &mut unit,
+        1,
+        &mut st,
+        serial,
+        |start, ev, _, st| {
+            for (j, (e, s)) in ev.iter_mut().zip(st.iter()).enumerate() {
+                let i = start + j;
+                let scale = match scales {
+                    Some((v, c)) => Some(
+                        ReferenceScales::new(MetersPerSecond(v[i]), Meters(c[i]))
+                            .map_err(|e| (i, e))?,
+                    ),
+                    None => None,
+                };
+                if *s == status::OSCILLATORY {
+                    let l = Complex64::new(re[i], im[i]);
+                    *e = match (per_second, scale) {
+                        (true, Some(sc)) => sc.per_second(PerTau(l)).0,
+                        _ => l,
+                    };
+                }
+            }
+            Ok(())
+        },
+    )
+    .map_err(|(i, e)| inputs.locate(i, &e))?;
+    if let Some(v) = vec.as_mut() {
+        // The core gives the vector of a real pair's dominant root too; the array convention is NaN there.
+        for (k, &s) in st.iter().enumerate() {
+            if s != status::OSCILLATORY {
+                v[6 * k..6 * k + 6].fill(NAN);
+            }
+        }
+    }
+    Ok(Batch {
+        ev,
+        vectors: vec,
+        status: st,
+    })
+}
+
 type Eigenvalues<'py> = (
     Bound<'py, PyArrayDyn<Complex64>>,
     Bound<'py, PyArrayDyn<u8>>,
@@ -187,38 +225,25 @@ fn eigenvalues<'py>(
     let pool = parallel::pool(threads).map_err(PyValueError::new_err)?;
     let (names, arrays) = read_inputs(inputs)?;
     let views = views(&arrays);
-    let (shape, ev, st) = py.detach(move || -> PyResult<_> {
+    let (shape, b) = py.detach(move || -> PyResult<_> {
         let inputs = Inputs::new(names, views)?;
         let form = Form::of(&inputs)?;
         check_per_second(&form, per_second)?;
-        let n = inputs.len();
-        let mut ev = vec![NAN; n];
-        let mut st = vec![0u8; n];
-        let mut unit = vec![(); n];
         let serial = threads == Some(1);
-        parallel::install(&pool, || {
-            parallel::for_chunks(
-                &mut ev,
-                &mut unit,
-                1,
-                &mut st,
+        let b = parallel::install(&pool, || {
+            run_batch(
+                &inputs,
+                &form,
+                method,
+                ExactMode::Phugoid,
+                false,
+                per_second,
                 serial,
-                |start, ev, _, st| {
-                    for (j, (e, s)) in ev.iter_mut().zip(st.iter_mut()).enumerate() {
-                        let i = start + j;
-                        let model = form.model(&inputs, i).map_err(|err| (i, err))?;
-                        let (l, code) = phugoid_point(method, &model).map_err(|err| (i, err))?;
-                        *e = convert(l, &model, per_second);
-                        *s = code;
-                    }
-                    Ok(())
-                },
             )
-        })
-        .map_err(|(i, e)| inputs.locate(i, &e))?;
-        Ok((inputs.shape, ev, st))
+        })?;
+        Ok((inputs.shape, b))
     })?;
-    Ok((output(py, ev, &shape)?, output(py, st, &shape)?))
+    Ok((output(py, b.ev, &shape)?, output(py, b.status, &shape)?))
 }
 
 type ExactArrays<'py> = (
@@ -249,52 +274,30 @@ fn exact_arrays<'py>(
     let pool = parallel::pool(threads).map_err(PyValueError::new_err)?;
     let (names, arrays) = read_inputs(inputs)?;
     let views = views(&arrays);
-    let (shape, ev, vec, st) = py.detach(move || -> PyResult<_> {
+    let (shape, b) = py.detach(move || -> PyResult<_> {
         let inputs = Inputs::new(names, views)?;
         let form = Form::of(&inputs)?;
         check_per_second(&form, per_second)?;
-        let n = inputs.len();
-        let mut ev = vec![NAN; n];
-        let mut vec = vec![NAN; 6 * n];
-        let mut st = vec![0u8; n];
         let serial = threads == Some(1);
-        parallel::install(&pool, || {
-            parallel::for_chunks(
-                &mut ev,
-                &mut vec,
-                6,
-                &mut st,
+        let b = parallel::install(&pool, || {
+            run_batch(
+                &inputs,
+                &form,
+                Method::Exact,
+                which,
+                true,
+                per_second,
                 serial,
-                |start, ev, vec, st| {
-                    for (j, ((e, v), s)) in ev
-                        .iter_mut()
-                        .zip(vec.chunks_exact_mut(6))
-                        .zip(st.iter_mut())
-                        .enumerate()
-                    {
-                        let i = start + j;
-                        let model = form.model(&inputs, i).map_err(|err| (i, err))?;
-                        let (l, vector, code) =
-                            exact_point(&model, which).map_err(|err| (i, err))?;
-                        *e = convert(l, &model, per_second);
-                        if let Some(x) = vector {
-                            v.copy_from_slice(&x);
-                        }
-                        *s = code;
-                    }
-                    Ok(())
-                },
             )
-        })
-        .map_err(|(i, e)| inputs.locate(i, &e))?;
-        Ok((inputs.shape, ev, vec, st))
+        })?;
+        Ok((inputs.shape, b))
     })?;
     let mut vshape = shape.clone();
     vshape.push(6);
     Ok((
-        output(py, ev, &shape)?,
-        output(py, vec, &vshape)?,
-        output(py, st, &shape)?,
+        output(py, b.ev, &shape)?,
+        output(py, b.vectors.unwrap_or_default(), &vshape)?,
+        output(py, b.status, &shape)?,
     ))
 }
 
@@ -460,7 +463,7 @@ fn _phugoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
             .map(|m| (m.name(), m.equations()))
             .collect::<Vec<_>>(),
     )?;
-    m.add("STATUS_NAMES", status::NAMES.to_vec())?;
+    m.add("STATUS_NAMES", status::names())?;
     m.add(
         "DERIVATIVE_NAMES",
         phugoid_core::Derivatives::NAMES.to_vec(),

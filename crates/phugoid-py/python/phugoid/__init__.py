@@ -72,6 +72,7 @@ EQUATIONS: dict[str, str] = dict(_phugoid.EQUATIONS)
 class Status(enum.IntEnum):
     """Why a point of an array result is (or is not) NaN: one ``uint8`` per point with ``return_status=True``.
 
+    The codes are the core's batch status codes (``phugoid_core::batch::status``), as in the CLI's outputs.
     Only ``OSCILLATORY`` points carry a finite eigenvalue; every other code comes with NaN+NaNj.
     """
 
@@ -79,15 +80,17 @@ class Status(enum.IntEnum):
     OSCILLATORY = 0
     #: The pair is two real roots: no phugoid oscillation (a result, not an error).
     NOT_OSCILLATORY = 1
-    #: The method needs C_D/C_L (``classic`` Eq. 11, ``phillips_level`` Eq. 38) and none was given.
-    NEEDS_CD_OVER_CL = 2
-    #: A denominator of the closed form vanishes (R_M,alpha = 0 in Eq. 6, R_M,alpha - R_z,alpha R_M,q = 0 in
-    #: Eqs. 25-28 and 35-37, R_z = 0 in Eq. 34).
-    SINGULAR = 3
-    #: R_g R_za < 0 in Eq. (33): no natural frequency (statically unstable airplane).
-    NO_NATURAL_FREQUENCY = 4
-    #: The exact eigen-solver did not converge or gave no eigenvector (pathological, though finite, input).
-    SOLVER_FAILED = 5
+    #: The method does not apply here: C_D/C_L missing (``classic`` Eq. 11, ``phillips_level`` Eq. 38), a
+    #: vanishing denominator (R_M,alpha = 0 in Eq. 6, R_M,alpha - R_z,alpha R_M,q = 0 in Eqs. 25-28 and 35-37,
+    #: R_z = 0 in Eq. 34), or R_g R_za < 0 in Eq. (33) (statically unstable). ``Case.analyze()`` says which.
+    NOT_APPLICABLE = 2
+    #: An input out of its domain. Never returned: the array functions raise ``ValueError`` instead.
+    INVALID_INPUT = 3
+    #: The exact eigen-solver did not converge (pathological, though finite, input).
+    SOLVER_FAILED = 4
+
+    #: Alias of ``NOT_OSCILLATORY`` (the core's name, ``real``).
+    REAL = 1
 
 
 def eigenvalues(
