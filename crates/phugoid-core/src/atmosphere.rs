@@ -8,8 +8,10 @@ use crate::units::{KilogramsPerCubicMeter, Meters};
 pub const T0: f64 = 288.15;
 /// Sea-level pressure, Pa.
 pub const P0: f64 = 101_325.0;
-/// Specific gas constant of air, J/(kg K) (R* / M0 of the 1976 standard).
-pub const R_AIR: f64 = 287.052_87;
+/// Specific gas constant of air, J/(kg K): R* / M0 with the 1976 standard's R* = 8314.32 J/(kmol K) and
+/// M0 = 28.9644 kg/kmol (287.0531; with it the layer bases come out as the standard prints them, e.g.
+/// 22632.06 Pa at 11 km and 5474.889 Pa at 20 km).
+pub const R_AIR: f64 = 8314.32 / 28.9644;
 /// Standard gravity used by the standard, m/s^2.
 pub const G0: f64 = 9.80665;
 /// Tropospheric lapse rate, K/m.
@@ -53,4 +55,14 @@ pub fn standard(altitude: Meters) -> Result<AtmosphereState, InputError> {
         pressure,
         density: KilogramsPerCubicMeter(pressure / (R_AIR * temperature)),
     })
+}
+
+/// The effective Earth radius r0 of the 1976 standard, m, relating geometric and geopotential altitude.
+pub const EARTH_RADIUS: f64 = 6_356_766.0;
+
+/// Geopotential altitude `H = r0 Z / (r0 + Z)` of a geometric altitude `Z` (U.S. Standard Atmosphere 1976,
+/// Eq. 18). The standard's tables are printed against geometric altitude; [`standard`] takes geopotential
+/// altitude (the two differ by 19 m at 11 km and 63 m at 20 km).
+pub fn geopotential(geometric: Meters) -> Meters {
+    Meters(EARTH_RADIUS * geometric.0 / (EARTH_RADIUS + geometric.0))
 }

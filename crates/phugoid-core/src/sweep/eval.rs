@@ -275,16 +275,12 @@ fn point(
     let scales = model.scales;
     let d = &model.derivatives;
     // Exact: the raw eigenvalues are kept so tracking can re-pair them.
-    match exact::eigenvalues(d) {
-        Ok(ev) if ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) => {
+    match track::six_eigenvalues(d) {
+        Ok(ev) => {
             let (phugoid, _) = exact::identify_modes(&ev);
             statuses[0] = fill_mode(&mut row[layout.block(0)], &phugoid, scales.as_ref());
             fill_real_roots(&mut row[layout.real_roots..layout.real_roots + 2], &phugoid);
             *eigenvalues = Some((ev, scales));
-        }
-        Ok(_) => {
-            statuses[0] = Status::Failed;
-            return Some("exact: non-finite eigenvalues of Eq. (1)".into());
         }
         Err(e) => {
             statuses[0] = Status::Failed;

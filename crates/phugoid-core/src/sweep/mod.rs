@@ -65,7 +65,7 @@ pub mod parameter;
 pub mod table;
 pub mod track;
 
-pub use figures::{default_sweep, figure, FIGURES};
+pub use figures::{default_sweep, discussion, figure, FIGURES};
 pub use grid::{Axis, Grid};
 pub use parameter::Parameter;
 pub use table::{Column, ColumnKind, PointFailure, Status, StatusColumn, SweepTable};

@@ -17,8 +17,9 @@
 //! left end), to a relative width of 1e-12 of the parameter.
 
 use super::{Parameter, Sweep, SweepError};
+use crate::error::Error;
 use crate::mode::Roots;
-use crate::{estimate, exact, Method};
+use crate::{estimate, exact, Derivatives, Method};
 use num_complex::Complex64;
 
 /// The exact modes along a one-parameter sweep, followed by continuity.
@@ -165,13 +166,28 @@ fn one_axis(sweep: &Sweep, what: &'static str) -> Result<(), SweepError> {
     }
 }
 
+/// The six eigenvalues of Eq. (1), in no particular order: from the structured solver where it applies
+/// (it reports a reason wherever the modes are close or the phugoid is real), otherwise from the generic
+/// Schur decomposition (values only: a sweep needs no eigenvector of the exact solution).
+pub fn six_eigenvalues(d: &Derivatives) -> Result<[Complex64; 6], Error> {
+    d.validate()?;
+    let ev = match exact::structured::solve(d) {
+        Ok(solution) => solution.eigenvalues,
+        Err(_) => exact::eigenvalues(d)?,
+    };
+    if ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        Ok(ev)
+    } else {
+        Err(Error::NoConvergence {
+            what: "finite eigenvalues of Eq. (1)",
+        })
+    }
+}
+
 /// The eigenvalues of the exact model at parameter value `x` of a one-axis sweep.
 fn eigenvalues_at(sweep: &Sweep, x: f64) -> Option<[Complex64; 6]> {
     let model = sweep.model_with(&[x]).ok()?;
-    let ev = exact::eigenvalues(&model.derivatives).ok()?;
-    ev.iter()
-        .all(|z| z.re.is_finite() && z.im.is_finite())
-        .then_some(ev)
+    six_eigenvalues(&model.derivatives).ok()
 }
 
 /// See [`Sweep::track`].
