@@ -6,10 +6,11 @@ mod analyze;
 mod batch;
 mod case_file;
 mod output;
+mod plot;
 mod report;
 mod sweep;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
 
 /// The phugoid of a conventional airplane: exact solution of the linearized longitudinal equations and the
@@ -42,10 +43,20 @@ impl<E: std::fmt::Display> From<E> for UserError {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // The sweep's help lists, per parameter, what it holds fixed and recomputes: built from the core.
+    let command = Cli::command().mut_subcommand("sweep", |c| c.after_long_help(sweep::long_help()));
+    let matches = command.get_matches();
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(cli) => cli,
+        Err(e) => e.exit(),
+    };
     let result = match cli.command {
         Command::Analyze(args) => analyze::run(args),
-        Command::Sweep(args) => sweep::run(args),
+        Command::Sweep(args) => match matches.subcommand_matches("sweep") {
+            // `--param` groups are read by position on the command line.
+            Some(m) => sweep::run(args, m),
+            None => Err(UserError("internal: sweep arguments missing".into())),
+        },
         Command::Batch(args) => batch::run(args),
     };
     match result {
