@@ -31,7 +31,7 @@ DIMENSIONAL_ARGS: tuple[str, ...] = tuple(_phugoid.DIMENSIONAL_NAMES)
 
 #: The CLI's case-file tables and keys, and the keyword argument each key is.
 TOML_TABLES: dict[str, dict[str, str]] = {
-    "derivatives": {k: k for k in (*_phugoid.DERIVATIVE_NAMES, "cd_over_cl")},
+    "derivatives": {k: k for k in (*_phugoid.DERIVATIVE_NAMES, "cd_over_cl", "airspeed", "chord")},
     "aircraft": {k: k for k in ("mass", "weight", "wing_area", "chord", "iyy")},
     "condition": {k: k for k in ("airspeed", "density", "altitude", "gravity")},
     "aero": {
@@ -465,7 +465,7 @@ class Case:
         """A case from a TOML case file of the CLI (``phugoid analyze CASE.toml``), SI units.
 
         Either ``[derivatives]`` (``rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q``, optional
-        ``cd_over_cl``), or ``[aircraft]`` (``mass`` or ``weight``, ``wing_area``, ``chord``, ``iyy``),
+        ``cd_over_cl``, and optional ``airspeed`` (m/s) and ``chord`` (m) for results in seconds), or ``[aircraft]`` (``mass`` or ``weight``, ``wing_area``, ``chord``, ``iyy``),
         ``[condition]`` (``airspeed``, ``density`` or ``altitude``, optional ``gravity``), ``[aero]`` (``cl, cd,
         cl_alpha, cd_alpha, cm_alpha, cm_q``, or ``cd0, oswald, aspect_ratio`` for a drag polar) and optional
         ``[thrust]`` (``thrust, dthrust_dv, angle, x_offset, z_offset``). Unknown tables or keys, values that
