@@ -39,8 +39,8 @@ pub struct Args {
     #[arg(long, value_name = "N", allow_negative_numbers = true, action = clap::ArgAction::Append)]
     pub steps: Vec<i64>,
     /// Space the preceding --param's values evenly in logarithm (both bounds nonzero, same sign).
-    #[arg(long, action = clap::ArgAction::Count)]
-    pub log: u8,
+    #[arg(long, num_args = 0, default_missing_value = "true", action = clap::ArgAction::Append)]
+    pub log: Vec<bool>,
     /// The base case (TOML, as for `phugoid analyze`).
     #[arg(long, value_name = "CASE.toml", conflicts_with = "example")]
     pub case: Option<PathBuf>,
@@ -152,7 +152,11 @@ struct AxisArgs {
 /// Group --from/--to/--steps/--log with the --param before each of them, by their positions on the
 /// command line.
 fn group_axes(args: &Args, matches: &ArgMatches) -> Result<Vec<AxisArgs>, UserError> {
+    // Only what was typed: a flag's default value has an index too.
     let positions = |id: &str| -> Vec<usize> {
+        if matches.value_source(id) != Some(clap::parser::ValueSource::CommandLine) {
+            return Vec::new();
+        }
         matches
             .indices_of(id)
             .map(|i| i.collect())
@@ -451,7 +455,11 @@ pub fn run(args: Args, matches: &ArgMatches) -> Result<(), UserError> {
         }
         s
     } else if args.param.is_empty() {
-        if !(args.from.is_empty() && args.to.is_empty() && args.steps.is_empty() && args.log == 0) {
+        if !(args.from.is_empty()
+            && args.to.is_empty()
+            && args.steps.is_empty()
+            && args.log.is_empty())
+        {
             return Err(UserError(
                 "--from/--to/--steps/--log without --param: expected --param NAME --from A --to B --steps N [--log]".into(),
             ));
