@@ -151,6 +151,7 @@ def eigenvalues(
     ev, st = _phugoid.eigenvalues(
         check_method(method),
         _inputs(
+            "derivatives",
             rx=rx,
             rz=rz,
             rm=rm,
@@ -208,6 +209,7 @@ def exact(
     """
     ev, vec, st = _phugoid.exact(
         _inputs(
+            "derivatives",
             rx=rx,
             rz=rz,
             rm=rm,
@@ -245,7 +247,7 @@ _DIMENSIONAL_DOC = """
 
 
 def _dimensional(**kwargs: Any) -> dict[str, np.ndarray]:
-    return _inputs(**kwargs)
+    return _inputs("dimensional", **kwargs)
 
 
 def eigenvalues_dimensional(

@@ -57,9 +57,22 @@ def as_float_array(name: str, value: Any) -> np.ndarray:
     raise ValueError(f"{name}: expected real numbers, got {what} (dtype {arr.dtype})")
 
 
-def inputs(**kwargs: Any) -> dict[str, np.ndarray]:
-    """The given (not ``None``) keyword arguments as float64 arrays, in order."""
-    return {k: as_float_array(k, v) for k, v in kwargs.items() if v is not None}
+#: Arguments that must be given (``None`` is an error, not "absent").
+REQUIRED = frozenset(
+    ("rx", "rz", "rm", "rg", "rx_alpha", "rz_alpha", "rm_alpha", "rm_q")
+    + ("wing_area", "chord", "iyy", "airspeed", "cl_alpha", "cm_alpha", "cm_q", "gravity")
+)
+
+
+def inputs(form: str, **kwargs: Any) -> dict[str, np.ndarray]:
+    """The keyword arguments as float64 arrays, in order: required ones of ``form`` (``"derivatives"`` or
+    ``"dimensional"``) must not be ``None``; optional ones that are ``None`` are left out."""
+    out = {}
+    for k, v in kwargs.items():
+        required = k in REQUIRED and not (form == "derivatives" and k in ("airspeed", "chord"))
+        if v is not None or required:
+            out[k] = as_float_array(k, v)
+    return out
 
 
 def check_threads(threads: Any) -> int | None:
