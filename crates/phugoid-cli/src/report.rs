@@ -195,7 +195,7 @@ pub fn text(analysis: &Analysis, source: &Source) -> String {
     let _ = writeln!(
         out,
         "  {:<19} {:<26} {:>9} {:>9} {:>8} {:>9} {:>8}  {}",
-        "method", "eigenvalue per tau", "|err|", "period s", "err", "damping", "err", "equations"
+        "method", "eigenvalue per tau", "|err|", "period s", "err", "zeta", "err", "equations"
     );
     let exact_period = analysis
         .characteristics(exact)
@@ -307,7 +307,7 @@ pub fn text(analysis: &Analysis, source: &Source) -> String {
         }
         let _ = writeln!(
             out,
-            "  exact  {:>12} per tau",
+            "  exact  {:>12} per tau  (-Re of the exact phugoid, for comparison)",
             sig(-exact.roots.dominant().re, 4)
         );
     }

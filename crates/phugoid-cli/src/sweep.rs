@@ -618,7 +618,12 @@ fn summary(
     let wrote: Vec<String> = output
         .into_iter()
         .chain(plot)
-        .map(|p| p.display().to_string())
+        .map(|p| {
+            std::path::absolute(p)
+                .unwrap_or_else(|_| p.to_path_buf())
+                .display()
+                .to_string()
+        })
         .collect();
     if !wrote.is_empty() {
         s.push_str(&format!("wrote {}\n", wrote.join(" and ")));

@@ -332,3 +332,31 @@ fn header_problems() {
         }
     }
 }
+
+#[test]
+fn output_does_not_depend_on_the_thread_count() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("in.csv");
+    // Enough rows for several parallel blocks (the CLI formats 8192 rows per block).
+    let mut text = format!("{DERIVATIVE_HEADER}\n");
+    for i in 0..20_000 {
+        let s = 0.5 + (i as f64) / 10_000.0;
+        text.push_str(&format!(
+            "r{i},-0.00071,-0.00556,0.0,0.00278,0.00030,-0.03151,{},-0.03212,0.127\n",
+            -0.0022 * s
+        ));
+    }
+    std::fs::write(&input, text).unwrap();
+    let run = |threads: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_phugoid"))
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["batch", s(&input)])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        out.stdout
+    };
+    let one = run("1");
+    assert_eq!(one, run("2"));
+    assert_eq!(one, run("3"));
+}

@@ -484,3 +484,38 @@ fn each_log_flag_belongs_to_its_param() {
     assert_eq!(num(&rows[3][b]), 55.0);
     assert!((num(&rows[1][c]) - 10000.0).abs() < 1e-9);
 }
+
+#[test]
+fn output_does_not_depend_on_the_thread_count() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |threads: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_phugoid"))
+            .current_dir(dir.path())
+            .env("RAYON_NUM_THREADS", threads)
+            .args([
+                "sweep", "--param", "cm_alpha", "--from", "-0.001", "--to", "-5", "--steps",
+                "3000", "--log", "-q",
+            ])
+            .output()
+            .unwrap();
+        ok(&out);
+        out.stdout
+    };
+    assert_eq!(run("1"), run("2"));
+}
+
+#[test]
+fn a_grid_too_large_is_refused_with_its_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = phugoid_in(
+        dir.path(),
+        &[
+            "sweep", "--param", "cm_alpha", "--from", "-0.1", "--to", "-1", "--steps", "100000",
+            "--param", "cm_q", "--from", "-1", "--to", "-10", "--steps", "100000", "-o", "x.csv",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("10000000000"), "{err}");
+    assert!(std::fs::read_dir(dir.path()).unwrap().next().is_none());
+}
