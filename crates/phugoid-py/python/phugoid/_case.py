@@ -452,7 +452,8 @@ class Case:
         except ValueError as e:
             if self._source is None:
                 raise
-            raise ValueError(f"{self._source}: {self._qualify(str(e))}") from None
+            msg = self._qualify(str(e)).replace("missing argument ", "missing key ")
+            raise ValueError(f"{self._source}: {msg}") from None
 
     def _qualify(self, msg: str) -> str:
         """Argument names in ``msg`` written as the case file's ``table.key``."""
