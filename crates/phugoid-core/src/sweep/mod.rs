@@ -178,6 +178,9 @@ pub enum SweepError {
 }
 
 fn format_point(parameters: &[Parameter], values: &[f64]) -> String {
+    if parameters.is_empty() {
+        return "the base case".into();
+    }
     parameters
         .iter()
         .zip(values)
