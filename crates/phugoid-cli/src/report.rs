@@ -209,16 +209,21 @@ pub fn text(analysis: &Analysis, source: &Source) -> String {
                 let _ = writeln!(out, "  {name:<19} n/a: {why}");
             }
             Ok(sol) => match sol.roots {
-                Roots::Real(_) => {
+                Roots::Real([a, b]) => {
+                    let roots = format!("real {}, {}", sig(a, 3), sig(b, 3));
+                    let zeta = sol.roots.damping_ratio();
+                    let z_err = match (zeta, exact_zeta) {
+                        (Some(z), Some(ze)) => rel_percent(z, ze),
+                        _ => "-".into(),
+                    };
                     let _ = writeln!(
                         out,
-                        "  {name:<19} {:<26} {:>9} {:>9} {:>8} {:>9} {:>8}  {eqs}",
-                        format!("not oscillatory: {}", roots_text(&sol.roots, 1.0)),
+                        "  {name:<19} {roots:<26} {:>9} {:>9} {:>8} {:>9} {:>8}  {eqs}  (not oscillatory)",
                         "-",
                         "-",
                         "-",
-                        "-",
-                        "-"
+                        zeta.map_or("-".into(), |z| sig(z, 3)),
+                        z_err
                     );
                 }
                 Roots::Oscillatory(l) => {

@@ -369,3 +369,46 @@ aspect_ratio = 5.89
         cd / cl
     );
 }
+
+#[test]
+fn non_oscillatory_and_divergent_phugoids_are_results() {
+    // Low pitch stability: the exact phugoid is two real roots (convergent).
+    let low = case_file(&MOF.replace("cm_alpha = -0.68", "cm_alpha = -0.001"));
+    let j = json(&["analyze", low.path().to_str().unwrap(), "--format", "json"]);
+    let exact = &j["modes"]["exact"];
+    assert_eq!(exact["oscillatory"], false);
+    assert_eq!(exact["divergent"], false);
+    assert!(exact.get("period_s").is_none());
+    let roots = exact["roots"].as_array().unwrap();
+    assert_eq!(roots[0][1].as_f64().unwrap(), 0.0);
+    assert_eq!(roots[1][1].as_f64().unwrap(), 0.0);
+    // The eigenvalue is the dominant (larger) real root.
+    let (r0, r1) = (roots[0][0].as_f64().unwrap(), roots[1][0].as_f64().unwrap());
+    assert_eq!(exact["eigenvalue"][0].as_f64().unwrap(), r0.max(r1));
+    assert!(exact["time_to_half_s"].as_f64().unwrap() > 0.0);
+    let text =
+        String::from_utf8(phugoid(&["analyze", low.path().to_str().unwrap()]).stdout).unwrap();
+    assert!(text.contains("NOT oscillatory"), "{text}");
+
+    // Statically unstable: a real pair of opposite signs, divergent, no damping ratio.
+    let unstable = case_file(&MOF.replace("cm_alpha = -0.68", "cm_alpha = 0.1"));
+    let out = phugoid(&[
+        "analyze",
+        unstable.path().to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(
+        out.status.success(),
+        "a statically unstable airplane is a result, not an error"
+    );
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let exact = &j["modes"]["exact"];
+    assert_eq!(exact["divergent"], true);
+    assert!(exact["time_to_double_s"].as_f64().unwrap() > 0.0);
+    assert!(exact.get("time_to_half_s").is_none());
+    assert!(exact.get("damping_ratio").is_none());
+    // Eq. (33) has no real natural frequency here: the method is absent and the reason given.
+    assert!(j["modes"].get("phillips_quadratic").is_none());
+    assert!(j["not_applicable"]["phillips_quadratic"].is_string());
+}
