@@ -18,6 +18,7 @@ mod analysis;
 mod form;
 mod inputs;
 mod parallel;
+mod sweep;
 
 use form::Form;
 use inputs::Inputs;
@@ -54,7 +55,7 @@ enum ExactMode {
 }
 
 /// The dict of arrays from Python, as names and borrowed float64 arrays.
-fn read_inputs<'py>(
+pub(crate) fn read_inputs<'py>(
     inputs: &Bound<'py, PyDict>,
 ) -> PyResult<(Vec<String>, Vec<PyReadonlyArrayDyn<'py, f64>>)> {
     let mut names = Vec::with_capacity(inputs.len());
@@ -452,6 +453,8 @@ fn _phugoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
     m.add_function(wrap_pyfunction!(model, m)?)?;
     m.add_function(wrap_pyfunction!(example, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::run, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_parameters, m)?)?;
     m.add(
         "METHODS",
         Method::ALL.iter().map(|m| m.name()).collect::<Vec<_>>(),

@@ -31,6 +31,7 @@ import numpy as np
 
 from . import _phugoid
 from ._case import Analysis, Case, DampingSplit, ExactSolution, Mode, Ratios
+from ._sweep import Axis, SweepResult, sweep, sweep_parameters
 from ._convert import (
     STANDARD_GRAVITY,
     check_method,
@@ -55,6 +56,10 @@ __all__ = [
     "ExactSolution",
     "Ratios",
     "DampingSplit",
+    "sweep",
+    "sweep_parameters",
+    "Axis",
+    "SweepResult",
     "plot",
 ]
 
@@ -481,11 +486,23 @@ derivatives.__doc__ = (
 )
 
 
-def plot(*args: Any, **kwargs: Any) -> Any:
-    """Plot eigenvalues against a parameter (needs matplotlib: ``pip install phugoid[plot]``).
+def plot(
+    data: Any,
+    x: Any = None,
+    *,
+    methods: Any = None,
+    xlabel: str | None = None,
+    title: str | None = None,
+    path: Any = None,
+) -> Any:
+    """Plot phugoid eigenvalues against a parameter: real part (damping) and imaginary part (frequency),
+    one line per method (needs matplotlib: ``pip install phugoid[plot]``).
 
-    See :func:`phugoid._plot.plot` for the arguments.
+    ``data`` is a one-axis :class:`SweepResult` (its parameter is the x axis, ``<method>_re``/``_im`` the
+    lines; units per tau, Eq. 3), or a dict ``{method: complex array}`` with ``x`` the parameter values
+    (e.g. from :func:`eigenvalues`). ``methods`` restricts the lines; ``path`` saves the figure (SVG, PNG,
+    PDF by extension). Returns the matplotlib ``Figure``.
     """
     from ._plot import plot as _plot
 
-    return _plot(*args, **kwargs)
+    return _plot(data, x, methods=methods, xlabel=xlabel, title=title, path=path)
