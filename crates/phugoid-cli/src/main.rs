@@ -50,6 +50,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => e.exit(),
     };
+    output::install_interrupt_cleanup();
     let result = match cli.command {
         Command::Analyze(args) => analyze::run(args),
         Command::Sweep(args) => match matches.subcommand_matches("sweep") {

@@ -2,7 +2,83 @@
 
 use crate::UserError;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Temporary files being written, removed by the interrupt handler (Ctrl-C, SIGTERM) before it exits.
+static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// On Ctrl-C or SIGTERM: remove the temporary files being written (the targets are only ever replaced by a
+/// rename of a complete file), say so, exit with code 130.
+pub fn install_interrupt_cleanup() {
+    let _ = ctrlc::set_handler(|| {
+        if let Ok(pending) = PENDING.lock() {
+            for p in pending.iter() {
+                let _ = std::fs::remove_file(p);
+            }
+        }
+        eprintln!("interrupted: no partial output left");
+        std::process::exit(130);
+    });
+}
+
+/// A temporary file registered with the interrupt handler while it lives.
+pub struct PendingFile {
+    /// The file.
+    pub file: tempfile::NamedTempFile,
+    registration: Registration,
+}
+
+/// Unregisters its path from the interrupt handler when dropped.
+struct Registration(PathBuf);
+
+impl Drop for Registration {
+    fn drop(&mut self) {
+        if let Ok(mut pending) = PENDING.lock() {
+            pending.retain(|p| *p != self.0);
+        }
+    }
+}
+
+impl PendingFile {
+    /// A temporary file beside `target` (same directory, so the final rename is atomic), ending in `suffix`.
+    pub fn beside(target: &Path, suffix: &str) -> Result<Self, UserError> {
+        let dir = match target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        // A recognizable name, should anything survive a hard kill.
+        let file = tempfile::Builder::new()
+            .prefix(TEMP_PREFIX)
+            .suffix(suffix)
+            .tempfile_in(dir)
+            .map_err(|e| UserError(format!("cannot write {}: {e}", target.display())))?;
+        let path = file.path().to_path_buf();
+        if let Ok(mut pending) = PENDING.lock() {
+            pending.push(path.clone());
+        }
+        Ok(Self {
+            file,
+            registration: Registration(path),
+        })
+    }
+
+    /// Give it the target's permissions, flush it to disk and rename it over `target`.
+    pub fn commit(self, target: &Path) -> Result<(), UserError> {
+        let err = |e: &dyn std::fmt::Display| {
+            UserError(format!("cannot write {}: {e}", target.display()))
+        };
+        set_output_mode(self.file.as_file(), target)?;
+        self.file.as_file().sync_all().map_err(|e| err(&e))?;
+        let Self { file, registration } = self;
+        let result = file.persist(target).map(|_| ()).map_err(|e| err(&e.error));
+        drop(registration);
+        result
+    }
+}
+
+/// Prefix of the temporary files outputs are written into before they are renamed.
+pub const TEMP_PREFIX: &str = ".phugoid-partial-";
 
 /// Write `path` atomically: `fill` writes the content into a temporary file in the same directory, which
 /// is renamed over `path` only when `fill` and the flush succeed. On any error no file is left behind.
@@ -10,25 +86,14 @@ pub fn write_atomically(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> Result<(), UserError>,
 ) -> Result<(), UserError> {
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    let mut tmp = tempfile::NamedTempFile::new_in(dir)
-        .map_err(|e| UserError(format!("cannot write {}: {e}", path.display())))?;
+    let mut tmp = PendingFile::beside(path, "")?;
     {
-        let mut w = std::io::BufWriter::new(tmp.as_file_mut());
+        let mut w = std::io::BufWriter::new(tmp.file.as_file_mut());
         fill(&mut w)?;
         w.flush()
             .map_err(|e| UserError(format!("cannot write {}: {e}", path.display())))?;
     }
-    set_output_mode(tmp.as_file(), path)?;
-    tmp.as_file()
-        .sync_all()
-        .map_err(|e| UserError(format!("cannot write {}: {e}", path.display())))?;
-    tmp.persist(path)
-        .map_err(|e| UserError(format!("cannot write {}: {}", path.display(), e.error)))?;
-    Ok(())
+    tmp.commit(path)
 }
 
 /// Give a temporary output file the permissions of the file it will replace, or the usual `0644` of a new

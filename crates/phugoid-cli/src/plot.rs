@@ -86,24 +86,14 @@ pub fn write(path: &Path, figure: &Figure) -> Result<(), UserError> {
         Some("png") => {
             // The bitmap encoder writes to a path and picks the format by extension: render into a temporary
             // `.png` beside the target, then rename it over the target.
-            let dir = match path.parent() {
-                Some(p) if !p.as_os_str().is_empty() => p,
-                _ => Path::new("."),
-            };
-            let tmp = tempfile::Builder::new()
-                .suffix(".png")
-                .tempfile_in(dir)
-                .map_err(|e| UserError(format!("cannot write {name}: {e}")))?;
+            let tmp = crate::output::PendingFile::beside(path, ".png")?;
             {
-                let root = BitMapBackend::new(tmp.path(), SIZE).into_drawing_area();
+                let root = BitMapBackend::new(tmp.file.path(), SIZE).into_drawing_area();
                 draw(&root, figure).map_err(|e| UserError(format!("cannot plot {name}: {e}")))?;
                 root.present()
                     .map_err(|e| UserError(format!("cannot write {name}: {e}")))?;
             }
-            crate::output::set_output_mode(tmp.as_file(), path)?;
-            tmp.persist(path)
-                .map_err(|e| UserError(format!("cannot write {name}: {}", e.error)))?;
-            Ok(())
+            tmp.commit(path)
         }
         _ => Err(UserError(format!(
             "--plot {name}: unknown image type: expected a file name ending in .svg or .png"
