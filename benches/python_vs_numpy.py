@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""phugoid (Rust, through Python) against numpy on the same inputs, in one process.
+
+    python benches/python_vs_numpy.py                 # 10^5 and 10^6 points
+    python benches/python_vs_numpy.py --sizes 1e5 1e6 1e7
+
+Baselines, written here with numpy:
+- the exact solution: batched ``numpy.linalg.eig`` on the (N, 6, 6) matrices of Eq. (1), with eigenvectors,
+  and ``numpy.linalg.eigvals`` (values only), in batches of 10^6 matrices (memory); building the matrices
+  and identifying the phugoid are not counted, so the baseline is numpy's best case;
+- the approximation: Eq. (34) with the ratios of Eqs. (35)-(37) as numpy array expressions.
+
+Against ``phugoid.exact`` (eigenvalue + eigenvector of the phugoid), ``phugoid.eigenvalues("exact")`` and
+``phugoid.eigenvalues("phillips")`` (Eq. 34), each with ``threads=1`` and ``threads=2``. Every timing is the
+best of a few repeats (wall clock, ``time.perf_counter``); ratios are numpy time / phugoid time, and the
+thread scaling is time(threads=1) / time(threads=2). A correctness check (relative difference of the
+phugoid eigenvalue against numpy's) is printed with the figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+
+import numpy as np
+
+import phugoid
+
+PAPER = dict(
+    rx=-0.00071, rz=-0.00556, rm=0.0, rg=0.00278, rx_alpha=0.00030, rz_alpha=-0.03151, rm_alpha=-0.00220,
+    rm_q=-0.03212,
+)
+BATCH = 1_000_000
+
+
+def airplanes(n: int, seed: int = 1) -> dict[str, np.ndarray]:
+    """The paper's airplane with every derivative scaled log-uniformly in [1/2, 2] (R_M in +-1e-4)."""
+    rng = np.random.default_rng(seed)
+    out = {}
+    for k, v in PAPER.items():
+        out[k] = rng.uniform(-1e-4, 1e-4, n) if k == "rm" else v * np.exp(rng.uniform(-np.log(2), np.log(2), n))
+    return out
+
+
+def matrices(d: dict[str, np.ndarray], s: slice) -> np.ndarray:
+    """Eq. (1) for points ``s``."""
+    n = len(d["rx"][s])
+    a = np.zeros((n, 6, 6))
+    a[:, 0, 0], a[:, 0, 1], a[:, 0, 5] = d["rx"][s], d["rx_alpha"][s], -d["rg"][s]
+    a[:, 1, 0], a[:, 1, 1], a[:, 1, 2] = d["rz"][s], d["rz_alpha"][s], 1.0
+    a[:, 2, 0], a[:, 2, 1], a[:, 2, 2] = d["rm"][s], d["rm_alpha"][s], d["rm_q"][s]
+    a[:, 3, 0] = a[:, 4, 1] = a[:, 5, 2] = 1.0
+    a[:, 4, 5] = -1.0
+    return a
+
+
+def numpy_eig(d: dict[str, np.ndarray], vectors: bool) -> tuple[float, np.ndarray]:
+    """Seconds spent in numpy.linalg.eig / eigvals (batches of BATCH), and the phugoid root per point."""
+    n = len(d["rx"])
+    spent = 0.0
+    phugoid_root = np.empty(n, dtype=np.complex128)
+    for start in range(0, n, BATCH):
+        s = slice(start, min(n, start + BATCH))
+        a = matrices(d, s)
+        t = time.perf_counter()
+        if vectors:
+            w, _ = np.linalg.eig(a)
+        else:
+            w = np.linalg.eigvals(a)
+        spent += time.perf_counter() - t
+        # Not timed: the phugoid is the upper root of smaller magnitude among the four dynamic roots.
+        w = np.take_along_axis(w, np.argsort(np.abs(w), axis=1), axis=1)[:, 2:]
+        up = np.where(w.imag > 0, w, np.inf)
+        phugoid_root[s] = np.take_along_axis(up, np.argmin(np.abs(up), axis=1)[:, None], axis=1)[:, 0]
+    return spent, phugoid_root
+
+
+def numpy_eq34(d: dict[str, np.ndarray]) -> np.ndarray:
+    """Eq. (34) with Eqs. (35)-(37), as numpy expressions (upper half-plane root)."""
+    den = d["rm_alpha"] - d["rz_alpha"] * d["rm_q"]
+    rs = d["rm_alpha"] / den
+    rd = d["rx_alpha"] * d["rm_q"] / den
+    rp = d["rg"] * rs * (d["rz_alpha"] + d["rm_q"]) / den
+    x = d["rx"] / d["rz"] + rd
+    half = 0.5 * d["rz"]
+    disc = -(4.0 * d["rg"] / d["rz"]) * rs - x * x
+    with np.errstate(invalid="ignore"):
+        return np.where(disc > 0, half * (x - rp) + 1j * np.abs(half) * np.sqrt(disc), np.nan)
+
+
+def best(f, repeats: int) -> tuple[float, object]:
+    out, t_best = None, float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        out = f()
+        t_best = min(t_best, time.perf_counter() - t)
+    return t_best, out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sizes", nargs="+", type=float, default=[1e5, 1e6])
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+    print(f"# phugoid {phugoid.__version__}, numpy {np.__version__}, Python {platform.python_version()}, "
+          f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+    for size in args.sizes:
+        n = int(size)
+        reps = max(1, args.repeats if n <= 1_000_000 else 1)
+        d = airplanes(n)
+        print(f"\n## N = {n:.0e} points (best of {reps})")
+        runs = [numpy_eig(d, True) for _ in range(reps)]
+        t_eig, np_root = min(r[0] for r in runs), runs[0][1]
+        t_vals = min(numpy_eig(d, False)[0] for _ in range(reps))
+        t_np34, np34 = best(lambda: numpy_eq34(d), reps)
+        rows = []
+        for threads in (1, 2):
+            t_ex, (ev, _vec) = best(lambda: phugoid.exact(**d, threads=threads), reps)
+            t_exv, _ = best(lambda: phugoid.eigenvalues("exact", **d, threads=threads), reps)
+            t_ph, ph = best(lambda: phugoid.eigenvalues("phillips", **d, threads=threads), reps)
+            rows.append((threads, t_ex, t_exv, t_ph))
+        err_exact = np.nanmax(np.abs(ev - np_root) / np.abs(np_root))
+        err_34 = np.nanmax(np.abs(ph - np34) / np.abs(np34))
+        ns = lambda t: f"{t / n * 1e9:8.1f} ns/pt"  # noqa: E731
+        print(f"numpy.linalg.eig (vectors)      {ns(t_eig)}")
+        print(f"numpy.linalg.eigvals            {ns(t_vals)}")
+        print(f"numpy Eq. (34) expressions      {ns(t_np34)}")
+        for threads, t_ex, t_exv, t_ph in rows:
+            print(f"phugoid.exact threads={threads}         {ns(t_ex)}   x{t_eig / t_ex:7.1f} vs eig")
+            print(f"phugoid.eigenvalues exact t={threads}   {ns(t_exv)}   x{t_vals / t_exv:7.1f} vs eigvals")
+            print(f"phugoid.eigenvalues phillips t={threads} {ns(t_ph)}   x{t_np34 / t_ph:7.2f} vs numpy Eq. (34)")
+        (_, e1, v1, p1), (_, e2, v2, p2) = rows
+        print(f"thread scaling (t1/t2): exact {e1 / e2:.2f}, exact values {v1 / v2:.2f}, phillips {p1 / p2:.2f}")
+        print(f"check: max rel. diff. vs numpy: exact {err_exact:.1e}, Eq. (34) {err_34:.1e}")
+
+
+if __name__ == "__main__":
+    main()

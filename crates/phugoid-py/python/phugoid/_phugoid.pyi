@@ -1,0 +1,86 @@
+"""Type stubs of the compiled module ``phugoid._phugoid`` (hand-written; the public API is ``phugoid``).
+
+Every array function takes ``inputs``: a dict of argument name -> float64 numpy array (any shape and strides;
+the arrays are broadcast together). The names select the form: the derivatives of Eq. (1)
+(``rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q``, optional ``cd_over_cl``, ``airspeed`` [m/s], ``chord``
+[m]) or dimensional SI inputs (see ``DIMENSIONAL_NAMES``), reduced by Eq. (4). Bad values raise ``ValueError``
+naming the argument, the value and its index. Eigenvalues are per unit dimensionless time tau (Eq. 3) unless
+``per_second``; status codes are ``STATUS_NAMES`` (0 oscillatory, 1 real, 2 not applicable, 3 invalid input,
+4 solver failed); only status 0 has a finite eigenvalue.
+"""
+
+from typing import Any, Final
+
+import numpy as np
+import numpy.typing as npt
+
+Float64Array = npt.NDArray[np.float64]
+Complex128Array = npt.NDArray[np.complex128]
+StatusArray = npt.NDArray[np.uint8]
+
+#: Method names, exact first: exact, lanchester, classic, bloy, phillips, phillips_level, phillips_quadratic.
+METHODS: Final[list[str]]
+#: ``(method, equations)`` pairs, e.g. ``("phillips", "Eqs. (34), (20)")``.
+EQUATIONS: Final[list[tuple[str, str]]]
+#: Status names by code.
+STATUS_NAMES: Final[list[str]]
+#: ``rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q``.
+DERIVATIVE_NAMES: Final[list[str]]
+#: Dimensional argument names (SI): mass, weight, wing_area, chord, iyy, airspeed, density, altitude,
+#: gravity, cl, cd, cd_alpha, cd0, oswald, aspect_ratio, cl_alpha, cm_alpha, cm_q, thrust, dthrust_dv,
+#: thrust_angle, thrust_x_offset, thrust_z_offset.
+DIMENSIONAL_NAMES: Final[list[str]]
+#: Points per parallel task.
+CHUNK: Final[int]
+
+def eigenvalues(
+    method: str,
+    inputs: dict[str, Float64Array],
+    per_second: bool = False,
+    threads: int | None = None,
+) -> tuple[Complex128Array, StatusArray]:
+    """The phugoid eigenvalue by ``method`` (upper half-plane; NaN+NaNj unless status 0) and the status,
+    both of the broadcast shape. Runs without the GIL, on ``threads`` rayon threads (None: all cores)."""
+
+def exact(
+    inputs: dict[str, Float64Array],
+    mode: str = "phugoid",
+    per_second: bool = False,
+    threads: int | None = None,
+) -> tuple[Complex128Array, Complex128Array, StatusArray]:
+    """The exact eigenvalue of the phugoid (or ``mode="short_period"``) of Eq. (1), its eigenvector
+    ``(..., 6)`` (v, alpha, q, xi, zeta, theta; unit 2-norm, zeta real > 0), and the status."""
+
+def derivatives(inputs: dict[str, Float64Array], threads: int | None = None) -> Float64Array:
+    """Eq. (4) for dimensional inputs: ``(..., 9)`` holding the eight derivatives and C_D/C_L."""
+
+def analyze(inputs: dict[str, Float64Array]) -> dict[str, Any]:
+    """The core's ``Analysis`` of one airplane (0-d inputs): keys ``derivatives``, ``cd_over_cl``, ``scales``,
+    ``exact`` (``eigenvalues``, ``phugoid``, ``short_period``), ``approximations`` (method -> mode dict, or the
+    reason it does not apply), ``ratios`` (Eqs. 35-37, or a reason), ``natural_frequency`` (Eq. 33),
+    ``natural_frequency_per_s`` (Eq. 39), ``damping`` (per tau), ``damping_form``, ``damping_per_s``. A mode dict
+    has ``oscillatory``, ``divergent``, ``eigenvalue``, ``roots``, ``eigenvector``, ``undamped_frequency``,
+    ``damped_frequency``, ``damping_ratio``, ``time_to_half``, ``time_to_double`` and, with scales,
+    ``eigenvalue_per_s``, ``period_s``, ``damped_frequency_per_s``, ``undamped_frequency_per_s``,
+    ``time_to_half_s``, ``time_to_double_s``."""
+
+def model(inputs: dict[str, Float64Array]) -> dict[str, Any]:
+    """The validated model of one airplane: ``derivatives``, ``cd_over_cl``, ``scales``."""
+
+def example(name: str) -> dict[str, float]:
+    """Keyword inputs of a built-in example: ``"paper"`` or ``"mechanics_of_flight"``."""
+
+def sweep(
+    case: dict[str, Float64Array] | None = None,
+    axes: list[tuple[str, float, float, int, bool]] = ...,
+    figure: int | None = None,
+    methods: list[str] | None = None,
+    crossings: bool = False,
+    threads: int | None = None,
+) -> dict[str, Any]:
+    """The core's sweep: ``columns`` (name -> float64 array), ``units``, ``descriptions``, ``flags``,
+    ``status`` (method -> uint8 codes), ``failures``, ``crossings``, ``header``, ``shape``, ``parameters``,
+    ``title``."""
+
+def sweep_parameters() -> list[tuple[str, str, str]]:
+    """``(name, unit, description)`` of every sweep parameter."""
