@@ -17,8 +17,14 @@ use std::sync::Once;
 /// The font every label is drawn with.
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
-/// Figure size in pixels.
-const SIZE: (u32, u32) = (1000, 800);
+/// Figure size in pixels: two panels, or three with the damping split.
+fn size(figure: &Figure) -> (u32, u32) {
+    if figure.damping.is_some() {
+        (1000, 1150)
+    } else {
+        (1000, 800)
+    }
+}
 
 /// One curve: a method's eigenvalue along the sweep (`NaN` where not available: the curve is broken there).
 pub struct Series {
@@ -28,6 +34,14 @@ pub struct Series {
     pub re: Vec<f64>,
     /// Imaginary parts, per unit tau.
     pub im: Vec<f64>,
+}
+
+/// One curve of the damping panel.
+pub struct Line {
+    /// Legend label.
+    pub label: String,
+    /// Values, per unit tau (`NaN` where not available).
+    pub values: Vec<f64>,
 }
 
 /// What to draw.
@@ -44,6 +58,8 @@ pub struct Figure<'a> {
     pub x: &'a [f64],
     /// The curves.
     pub series: Vec<Series>,
+    /// A third panel: the damping split of Eqs. (40), (42), (47) and the exact damping, when given.
+    pub damping: Option<Vec<Line>>,
 }
 
 fn register_font() -> Result<(), UserError> {
@@ -73,7 +89,7 @@ pub fn write(path: &Path, figure: &Figure) -> Result<(), UserError> {
         Some("svg") => {
             let mut svg = String::new();
             {
-                let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+                let root = SVGBackend::with_string(&mut svg, size(figure)).into_drawing_area();
                 draw(&root, figure).map_err(|e| UserError(format!("cannot plot {name}: {e}")))?;
                 root.present()
                     .map_err(|e| UserError(format!("cannot plot {name}: {e}")))?;
@@ -88,7 +104,7 @@ pub fn write(path: &Path, figure: &Figure) -> Result<(), UserError> {
             // `.png` beside the target, then rename it over the target.
             let tmp = crate::output::PendingFile::beside(path, ".png")?;
             {
-                let root = BitMapBackend::new(tmp.file.path(), SIZE).into_drawing_area();
+                let root = BitMapBackend::new(tmp.file.path(), size(figure)).into_drawing_area();
                 draw(&root, figure).map_err(|e| UserError(format!("cannot plot {name}: {e}")))?;
                 root.present()
                     .map_err(|e| UserError(format!("cannot write {name}: {e}")))?;
@@ -146,6 +162,11 @@ fn colour(label: &str) -> RGBColor {
         "phillips_quadratic" => RGBColor(148, 103, 189),
         "bloy" => RGBColor(255, 127, 14),
         "lanchester" => RGBColor(140, 86, 75),
+        // The damping panel.
+        "drag" => RGBColor(255, 127, 14),
+        "pitch" => RGBColor(44, 160, 44),
+        "phase" => RGBColor(148, 103, 189),
+        "total" => RGBColor(31, 119, 180),
         _ => RGBColor(127, 127, 127),
     }
 }
@@ -212,7 +233,7 @@ fn legend_corner(
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, figure: &Figure) -> DrawResult<DB> {
     root.fill(&WHITE)?;
     let root = root.titled(figure.title, ("sans-serif", 22))?;
-    let panels = root.split_evenly((2, 1));
+    let panels = root.split_evenly((if figure.damping.is_some() { 3 } else { 2 }, 1));
     let xs: Vec<f64> = figure.x.iter().map(|&x| x_coord(figure, x)).collect();
     let (x0, x1) = range(xs.iter().copied(), false);
     let x_label = if figure.x_log && figure.x.first().is_some_and(|x| *x < 0.0) {
@@ -235,83 +256,140 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, figure: &Figure) -> D
     };
 
     for (k, panel) in panels.iter().enumerate() {
-        let imaginary = k == 0;
-        let pick = |s: &Series| -> Vec<f64> {
-            if imaginary {
-                s.im.clone()
-            } else {
-                s.re.clone()
+        if k == 2 {
+            if let Some(lines) = &figure.damping {
+                let series: Vec<Series> = lines
+                    .iter()
+                    .map(|l| Series {
+                        label: l.label.clone(),
+                        re: l.values.clone(),
+                        im: Vec::new(),
+                    })
+                    .collect();
+                let sub = Figure {
+                    title: figure.title,
+                    x_name: figure.x_name,
+                    x_unit: figure.x_unit,
+                    x_log: figure.x_log,
+                    x: figure.x,
+                    series,
+                    damping: None,
+                };
+                panel_chart(
+                    panel,
+                    &sub,
+                    &xs,
+                    (x0, x1),
+                    &x_label,
+                    &x_fmt,
+                    false,
+                    "damping -Re(lambda) [1/tau] (> 0 damps)",
+                )?;
             }
-        };
-        let (y0, y1) = range(
-            figure.series.iter().flat_map(|s| pick(s).into_iter()),
-            !imaginary,
-        );
+            continue;
+        }
+        let imaginary = k == 0;
         let y_desc = if imaginary {
             "Im(lambda), damped frequency [1/tau]"
         } else {
             "Re(lambda) [1/tau] (< 0 damped, > 0 divergent)"
         };
-        let mut chart = ChartBuilder::on(panel)
-            .margin(12)
-            .x_label_area_size(45)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
-        chart
-            .configure_mesh()
-            .x_desc(x_label.as_str())
-            .y_desc(y_desc)
-            .x_labels(8)
-            .y_labels(8)
-            .x_label_formatter(&x_fmt)
-            .y_label_formatter(&|v| tick(*v, y1 - y0))
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .draw()?;
-        if !imaginary && y0 < 0.0 && y1 > 0.0 {
-            chart.draw_series(LineSeries::new(
-                [(x0, 0.0), (x1, 0.0)],
-                BLACK.mix(0.3).stroke_width(1),
-            ))?;
-        }
-        for s in &figure.series {
-            let ys = pick(s);
-            let c = colour(&s.label);
-            let width = if s.label.starts_with("exact") { 3 } else { 2 };
-            let style = c.stroke_width(width);
-            // Contiguous finite runs: the curve is broken where the method gives no oscillatory root.
-            let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-            for (&x, &y) in xs.iter().zip(&ys) {
-                if y.is_finite() {
-                    if let Some(seg) = segments.last_mut() {
-                        seg.push((x, y));
-                    }
-                } else if segments.last().is_some_and(|s| !s.is_empty()) {
-                    segments.push(Vec::new());
-                }
-            }
-            let mut labelled = false;
-            for seg in segments.into_iter().filter(|s| !s.is_empty()) {
-                let drawn = if seg.len() == 1 {
-                    chart.draw_series(seg.into_iter().map(|p| Circle::new(p, 2, c.filled())))?
-                } else {
-                    chart.draw_series(LineSeries::new(seg, style))?
-                };
-                if !labelled {
-                    drawn.label(s.label.as_str()).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(width))
-                    });
-                    labelled = true;
-                }
-            }
-        }
-        chart
-            .configure_series_labels()
-            .position(legend_corner(&xs, (x0, x1), (y0, y1), figure, &pick))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.5))
-            .label_font(("sans-serif", 14))
-            .draw()?;
+        panel_chart(
+            panel,
+            figure,
+            &xs,
+            (x0, x1),
+            &x_label,
+            &x_fmt,
+            imaginary,
+            y_desc,
+        )?;
     }
+    Ok(())
+}
+
+/// One panel: the imaginary (`imaginary`) or real parts of every series against the parameter.
+#[allow(clippy::too_many_arguments)]
+fn panel_chart<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    figure: &Figure,
+    xs: &[f64],
+    (x0, x1): (f64, f64),
+    x_label: &str,
+    x_fmt: &dyn Fn(&f64) -> String,
+    imaginary: bool,
+    y_desc: &str,
+) -> DrawResult<DB> {
+    let pick = |s: &Series| -> Vec<f64> {
+        if imaginary {
+            s.im.clone()
+        } else {
+            s.re.clone()
+        }
+    };
+    let (y0, y1) = range(
+        figure.series.iter().flat_map(|s| pick(s).into_iter()),
+        !imaginary,
+    );
+    let mut chart = ChartBuilder::on(panel)
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_desc)
+        .x_labels(8)
+        .y_labels(8)
+        .x_label_formatter(x_fmt)
+        .y_label_formatter(&|v| tick(*v, y1 - y0))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()?;
+    if !imaginary && y0 < 0.0 && y1 > 0.0 {
+        chart.draw_series(LineSeries::new(
+            [(x0, 0.0), (x1, 0.0)],
+            BLACK.mix(0.3).stroke_width(1),
+        ))?;
+    }
+    for s in &figure.series {
+        let ys = pick(s);
+        let c = colour(&s.label);
+        let width = if s.label.starts_with("exact") { 3 } else { 2 };
+        let style = c.stroke_width(width);
+        // Contiguous finite runs: the curve is broken where the method gives no oscillatory root.
+        let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for (&x, &y) in xs.iter().zip(&ys) {
+            if y.is_finite() {
+                if let Some(seg) = segments.last_mut() {
+                    seg.push((x, y));
+                }
+            } else if segments.last().is_some_and(|s| !s.is_empty()) {
+                segments.push(Vec::new());
+            }
+        }
+        let mut labelled = false;
+        for seg in segments.into_iter().filter(|s| !s.is_empty()) {
+            let drawn = if seg.len() == 1 {
+                chart.draw_series(seg.into_iter().map(|p| Circle::new(p, 2, c.filled())))?
+            } else {
+                chart.draw_series(LineSeries::new(seg, style))?
+            };
+            if !labelled {
+                drawn.label(s.label.as_str()).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(width))
+                });
+                labelled = true;
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(legend_corner(xs, (x0, x1), (y0, y1), figure, &pick))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.5))
+        .label_font(("sans-serif", 14))
+        .draw()?;
     Ok(())
 }

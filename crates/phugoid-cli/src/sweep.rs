@@ -390,7 +390,19 @@ struct Curves {
     x: Vec<f64>,
     re: Vec<Vec<f64>>,
     im: Vec<Vec<f64>>,
+    /// For a trimmed case (the paper's Discussion): the damping split and the exact damping, per tau.
+    damping: Option<[Vec<f64>; 5]>,
 }
+
+/// Columns of the damping panel: the split of Eqs. (40), (42), (47), its total, and the exact phugoid's
+/// dominant real part (plotted with its sign flipped, as a damping).
+const DAMPING_COLUMNS: [&str; 5] = [
+    "damping_drag",
+    "damping_pitch",
+    "damping_phase",
+    "damping_total",
+    "exact_dominant_re",
+];
 
 /// Evaluate the sweep chunk by chunk, writing every chunk to `w`, keeping the curves of a one-parameter
 /// sweep and the failures.
@@ -420,6 +432,16 @@ fn stream(
                 let im = table.values(&format!("{}_im", m.name())).unwrap_or(&[]);
                 c.re[k].extend_from_slice(re);
                 c.im[k].extend_from_slice(im);
+            }
+            if let Some(d) = c.damping.as_mut() {
+                for (k, name) in DAMPING_COLUMNS.iter().enumerate() {
+                    let v = table.values(name).unwrap_or(&[]);
+                    if k == 4 {
+                        d[k].extend(v.iter().map(|x| -x));
+                    } else {
+                        d[k].extend_from_slice(v);
+                    }
+                }
             }
         }
         *failure_count += table.failures.len();
@@ -525,10 +547,19 @@ pub fn run(args: Args, matches: &ArgMatches) -> Result<(), UserError> {
                 bar
             });
     let k = sweep.methods().len();
+    // The Discussion's view: a trimmed case (drag polar, no fixed C_L) also plots the damping split.
+    let trimmed = matches!(
+        sweep.spec().case,
+        CaseSpec::Dimensional(DimensionalSpec {
+            lift_drag: LiftDrag::Polar { cl: None, .. },
+            ..
+        })
+    );
     let mut curves = one_axis.then(|| Curves {
         x: Vec::new(),
         re: vec![Vec::new(); k],
         im: vec![Vec::new(); k],
+        damping: trimmed.then(Default::default),
     });
     let mut failures = Vec::new();
     let mut failure_count = 0;
@@ -584,6 +615,22 @@ pub fn run(args: Args, matches: &ArgMatches) -> Result<(), UserError> {
                 x_log: axis.log,
                 x: &c.x,
                 series,
+                damping: c.damping.as_ref().map(|d| {
+                    [
+                        "drag (Eq. 40)",
+                        "pitch (Eq. 42)",
+                        "phase (Eq. 47)",
+                        "total",
+                        "exact -Re(lambda)",
+                    ]
+                    .iter()
+                    .zip(d)
+                    .map(|(label, values)| plot::Line {
+                        label: (*label).to_string(),
+                        values: values.clone(),
+                    })
+                    .collect()
+                }),
             },
         )?;
     }

@@ -553,3 +553,56 @@ fn an_interrupted_run_leaves_nothing() {
     let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert!(left.is_empty(), "left behind: {left:?}");
 }
+
+#[test]
+fn trimmed_airspeed_sweep_plots_the_damping_split() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = "[aircraft]\nweight = 12455.0\nwing_area = 17.187\nchord = 1.7087\niyy = 4067.5\n\
+                [condition]\nairspeed = 54.864\naltitude = 1000.0\n\
+                [aero]\ncl_alpha = 4.40\ncm_alpha = -0.68\ncm_q = -9.95\ncd0 = 0.023\noswald = 0.8\naspect_ratio = 5.89\n";
+    std::fs::write(dir.path().join("trim.toml"), case).unwrap();
+    let out = phugoid_in(
+        dir.path(),
+        &[
+            "sweep",
+            "--case",
+            "trim.toml",
+            "--param",
+            "airspeed",
+            "--from",
+            "30",
+            "--to",
+            "90",
+            "--steps",
+            "13",
+            "-o",
+            "v.csv",
+            "--plot",
+            "v.svg",
+        ],
+    );
+    ok(&out);
+    let (comments, head, rows) =
+        read_sweep_csv(&std::fs::read_to_string(dir.path().join("v.csv")).unwrap());
+    assert!(
+        comments.iter().any(|c| c.contains("re-trimmed")),
+        "{comments:?}"
+    );
+    // Trim at every point: C_L = W / (q S) with the ISA density at 1000 m (1.1117 kg/m^3).
+    let (v, cl) = (col(&head, "airspeed"), col(&head, "point_cl"));
+    for row in &rows {
+        let speed = num(&row[v]);
+        let expected = 12455.0 / (0.5 * 1.1117 * speed * speed * 17.187);
+        assert!((num(&row[cl]) / expected - 1.0).abs() < 1e-4, "{row:?}");
+    }
+    for name in [
+        "damping_drag",
+        "damping_pitch",
+        "damping_phase",
+        "damping_total",
+    ] {
+        col(&head, name);
+    }
+    let svg = std::fs::read_to_string(dir.path().join("v.svg")).unwrap();
+    assert!(svg.contains("phase (Eq. 47)") && svg.contains("drag (Eq. 40)"));
+}
