@@ -255,11 +255,12 @@ fn point(
     index: usize,
     row: &mut [f64],
     statuses: &mut [Status],
-    eigenvalues: &mut Option<([Complex64; 6], Option<ReferenceScales>)>,
+    eigenvalues: &mut Raw,
+    values: &mut [f64],
 ) -> Option<String> {
     row.fill(f64::NAN);
-    let values = sweep.grid().point(index);
-    let (model, case): (Model, _) = match sweep.resolve(&values) {
+    sweep.grid().point_into(index, values);
+    let (model, case): (Model, _) = match sweep.resolve(values) {
         Ok(x) => x,
         Err(e) => {
             statuses.fill(Status::Failed);
@@ -312,51 +313,121 @@ fn point(
     None
 }
 
+/// Points per parallel work item: small enough to balance two or more threads on short sweeps, large
+/// enough that the per-block bookkeeping is negligible; a block's row buffer stays in cache.
+const BLOCK: usize = 256;
+
+/// The raw exact eigenvalues of a point and its scales, kept for the tracking pass.
+type Raw = Option<([Complex64; 6], Option<ReferenceScales>)>;
+
+/// One work item's slices of every numeric column and every status column.
+type BlockSlices<'a> = (Vec<&'a mut [f64]>, Vec<&'a mut [Status]>);
+
 /// Evaluate `range` of `sweep` (checked by the caller).
+///
+/// Each column is allocated once and split into blocks of [`BLOCK`] points; every block is one rayon work
+/// item that computes its points into a small row buffer and writes them into its own slices of the
+/// columns. No two work items share a cell, and nothing depends on which thread runs which block, so the
+/// table is the same for any thread count.
 pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
     let layout = Layout::new(sweep);
     let n = range.len();
     let w = layout.width;
     let m = layout.methods.len();
-    let mut rows = vec![f64::NAN; n * w];
-    let mut statuses = vec![Status::Failed; n * m];
-    let mut eigen: Vec<Option<([Complex64; 6], Option<ReferenceScales>)>> = vec![None; n];
-    let mut failures: Vec<Option<String>> = vec![None; n];
     let start = range.start;
-    rows.par_chunks_mut(w.max(1))
-        .zip(statuses.par_chunks_mut(m))
-        .zip(eigen.par_iter_mut())
-        .zip(failures.par_iter_mut())
-        .enumerate()
-        .for_each(|(i, (((row, st), ev), fail))| {
-            *fail = point(sweep, &layout, start + i, row, st, ev);
-        });
+    let mut cells: Vec<Vec<f64>> = vec![vec![f64::NAN; n]; w];
+    let mut status: Vec<Vec<Status>> = vec![vec![Status::Failed; n]; m];
+    let mut raw: Vec<Raw> = vec![None; n];
+    let mut failures: Vec<Option<String>> = vec![None; n];
 
-    // Mode tracking along the last axis, sequential (cheap: no solve, only re-pairing).
+    {
+        let blocks = n.div_ceil(BLOCK);
+        let mut work: Vec<BlockSlices> = (0..blocks)
+            .map(|_| (Vec::with_capacity(w), Vec::with_capacity(m)))
+            .collect();
+        for column in cells.iter_mut() {
+            for (b, slice) in column.chunks_mut(BLOCK).enumerate() {
+                work[b].0.push(slice);
+            }
+        }
+        for column in status.iter_mut() {
+            for (b, slice) in column.chunks_mut(BLOCK).enumerate() {
+                work[b].1.push(slice);
+            }
+        }
+        work.into_par_iter()
+            .zip(raw.par_chunks_mut(BLOCK))
+            .zip(failures.par_chunks_mut(BLOCK))
+            .enumerate()
+            .for_each(|(b, (((mut cols, mut stats), raw), failures))| {
+                let mut row = vec![f64::NAN; w];
+                let mut st = vec![Status::Failed; m];
+                let mut values = vec![0.0; layout.axes];
+                for j in 0..raw.len() {
+                    let index = start + b * BLOCK + j;
+                    failures[j] = point(
+                        sweep,
+                        &layout,
+                        index,
+                        &mut row,
+                        &mut st,
+                        &mut raw[j],
+                        &mut values,
+                    );
+                    for (col, value) in cols.iter_mut().zip(&row) {
+                        col[j] = *value;
+                    }
+                    for (col, value) in stats.iter_mut().zip(&st) {
+                        col[j] = *value;
+                    }
+                }
+            });
+    }
+
+    // Mode tracking along the last axis, sequential (cheap: no solve, only re-pairing), rewriting the
+    // exact method's cells where continuity picks another pair than identify_modes did.
     let line = sweep.grid().axes().last().map_or(1, |a| a.steps).max(1);
     let mut history: Vec<Roots> = Vec::new();
+    let exact_block = layout.block(0);
+    let mut mode_cells = vec![f64::NAN; exact_block.len()];
+    let mut roots_cells = [f64::NAN; 2];
     for i in 0..n {
         let position_in_line = (start + i) % line;
         if position_in_line == 0 {
             history.clear();
         }
-        let Some((ev, scales)) = &eigen[i] else {
+        let Some((ev, scales)) = &raw[i] else {
             history.clear();
             continue;
         };
         let (phugoid, _) = track::follow(&history, ev);
-        let row = &mut rows[i * w..(i + 1) * w];
-        statuses[i * m] = fill_mode(&mut row[layout.block(0)], &phugoid, scales.as_ref());
-        fill_real_roots(&mut row[layout.real_roots..layout.real_roots + 2], &phugoid);
+        if history.is_empty() {
+            // The first point of a line is identify_modes' choice, already written.
+            history.push(phugoid);
+            continue;
+        }
+        status[0][i] = fill_mode(&mut mode_cells, &phugoid, scales.as_ref());
+        fill_real_roots(&mut roots_cells, &phugoid);
+        for (k, c) in exact_block.clone().enumerate() {
+            cells[c][i] = mode_cells[k];
+        }
+        cells[layout.real_roots][i] = roots_cells[0];
+        cells[layout.real_roots + 1][i] = roots_cells[1];
         history.push(phugoid);
     }
 
-    // Columns: parameters from the grid, then the row cells.
+    // Columns: the swept parameters from the grid, then the cells.
+    let axes = sweep.grid().axes();
+    let mut parameters: Vec<Vec<f64>> = vec![Vec::with_capacity(n); axes.len()];
+    let mut values = vec![0.0; axes.len()];
+    for i in range.clone() {
+        sweep.grid().point_into(i, &mut values);
+        for (column, value) in parameters.iter_mut().zip(&values) {
+            column.push(*value);
+        }
+    }
     let mut columns = Vec::with_capacity(layout.axes + w);
-    for (k, axis) in sweep.grid().axes().iter().enumerate() {
-        let values = (start..range.end)
-            .map(|i| axis.value(sweep.grid().indices(i)[k]))
-            .collect();
+    for (axis, values) in axes.iter().zip(parameters) {
         columns.push(Column {
             name: axis.parameter.name().to_string(),
             unit: axis.parameter.unit(),
@@ -365,18 +436,18 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
             values,
         });
     }
-    for (c, mut column) in layout.columns_without_parameters().into_iter().enumerate() {
-        column.values = (0..n).map(|r| rows[r * w + c]).collect();
+    for (mut column, values) in layout.columns_without_parameters().into_iter().zip(cells) {
+        column.values = values;
         columns.push(column);
     }
     let statuses = layout
         .methods
         .iter()
-        .enumerate()
-        .map(|(k, method)| StatusColumn {
+        .zip(status)
+        .map(|(method, values)| StatusColumn {
             name: format!("{}_status", method.name()),
             method: *method,
-            values: (0..n).map(|r| statuses[r * m + k]).collect(),
+            values,
         })
         .collect();
     let failures = failures

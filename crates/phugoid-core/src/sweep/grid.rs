@@ -206,6 +206,15 @@ impl Grid {
         out
     }
 
+    /// The parameter values of point `index` written into `out` (one per axis, in axis order), without
+    /// allocating.
+    pub fn point_into(&self, mut index: usize, out: &mut [f64]) {
+        for (axis, value) in self.axes.iter().zip(out.iter_mut()).rev() {
+            *value = axis.value(index % axis.steps);
+            index /= axis.steps;
+        }
+    }
+
     /// The parameter values of point `index`, in axis order.
     pub fn point(&self, index: usize) -> Vec<f64> {
         self.indices(index)

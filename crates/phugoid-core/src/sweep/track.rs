@@ -170,7 +170,10 @@ fn one_axis(sweep: &Sweep, what: &'static str) -> Result<(), SweepError> {
 /// (it reports a reason wherever the modes are close or the phugoid is real), otherwise from the generic
 /// Schur decomposition (values only: a sweep needs no eigenvector of the exact solution).
 pub fn six_eigenvalues(d: &Derivatives) -> Result<[Complex64; 6], Error> {
-    d.validate()?;
+    // The cheap check first: `validate` builds field names, which would dominate a sweep's cost.
+    if !(d.to_array().iter().all(|x| x.is_finite()) && d.rg > 0.0) {
+        d.validate()?;
+    }
     let ev = match exact::structured::solve(d) {
         Ok(solution) => solution.eigenvalues,
         Err(_) => exact::eigenvalues(d)?,
