@@ -19,6 +19,7 @@ use phugoid_core::{
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::PyErr;
+use rayon::prelude::*;
 use std::borrow::Cow;
 
 /// Every argument name of the dimensional form.
@@ -379,7 +380,11 @@ impl Form {
                     },
                 )?;
                 let column = |k: usize| -> Cow<'a, [f64]> {
-                    Cow::Owned(rows.iter().skip(k).step_by(W).copied().collect())
+                    Cow::Owned(if serial || n <= parallel::CHUNK {
+                        rows.iter().skip(k).step_by(W).copied().collect()
+                    } else {
+                        rows.par_chunks(W).map(|row| row[k]).collect()
+                    })
                 };
                 Ok(Soa {
                     d: [0, 1, 2, 3, 4, 5, 6, 7].map(column),
