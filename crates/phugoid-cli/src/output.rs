@@ -68,6 +68,16 @@ impl PendingFile {
         let err = |e: &dyn std::fmt::Display| {
             UserError(format!("cannot write {}: {e}", target.display()))
         };
+        // A device or pipe (`/dev/null`) is written into, never renamed over.
+        if std::fs::metadata(target).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+            let mut src = std::fs::File::open(self.file.path()).map_err(|e| err(&e))?;
+            let mut dst = std::fs::OpenOptions::new()
+                .write(true)
+                .open(target)
+                .map_err(|e| err(&e))?;
+            std::io::copy(&mut src, &mut dst).map_err(|e| err(&e))?;
+            return Ok(());
+        }
         set_output_mode(self.file.as_file(), target)?;
         self.file.as_file().sync_all().map_err(|e| err(&e))?;
         let Self { file, registration } = self;
@@ -86,6 +96,27 @@ pub fn write_atomically(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> Result<(), UserError>,
 ) -> Result<(), UserError> {
+    // Not a regular file (`/dev/null`, `/dev/stdout`, a named pipe): write straight into it. Renaming over
+    // it would replace the device with a file, and atomicity means nothing for a stream.
+    if let Ok(meta) = std::fs::metadata(path) {
+        if meta.is_dir() {
+            return Err(UserError(format!(
+                "cannot write {}: it is a directory: expected a file name",
+                path.display()
+            )));
+        }
+        if !meta.is_file() {
+            let file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(|e| UserError(format!("cannot write {}: {e}", path.display())))?;
+            let mut w = std::io::BufWriter::new(file);
+            fill(&mut w)?;
+            return w
+                .flush()
+                .map_err(|e| UserError(format!("cannot write {}: {e}", path.display())));
+        }
+    }
     let mut tmp = PendingFile::beside(path, "")?;
     {
         let mut w = std::io::BufWriter::new(tmp.file.as_file_mut());

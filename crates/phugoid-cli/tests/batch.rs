@@ -360,3 +360,42 @@ fn output_does_not_depend_on_the_thread_count() {
     assert_eq!(one, run("2"));
     assert_eq!(one, run("3"));
 }
+
+/// An output that is not a regular file (a named pipe, like `/dev/null` or `/dev/stdout`) is written into,
+/// not replaced by a renamed file.
+#[cfg(unix)]
+#[test]
+fn output_into_a_pipe_is_written_not_replaced() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("in.csv");
+    let fifo = dir.path().join("pipe");
+    std::fs::write(
+        &input,
+        format!("{DERIVATIVE_HEADER}\n{}\n", DERIVATIVE_ROWS[0]),
+    )
+    .unwrap();
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::read_to_string(fifo).unwrap())
+    };
+    let out = phugoid(&["batch", s(&input), "-o", s(&fifo)]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = reader.join().unwrap();
+    assert!(
+        text.starts_with("name,rx,") && text.contains("paper,"),
+        "{text}"
+    );
+    assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+    // Nothing else was created beside it.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}
