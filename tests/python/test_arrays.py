@@ -280,3 +280,14 @@ def test_dimensional_bad_values_and_combinations() -> None:
         )
     with pytest.raises(ValueError, match="not both"):
         phugoid.derivatives(**MOF, cd0=0.02, oswald=0.8, aspect_ratio=7.0)
+
+
+def test_a_grid_too_large_for_memory_is_refused_with_its_size() -> None:
+    a = np.zeros((1, 10**6)) - 0.032
+    b = np.zeros((10**6, 1)) - 0.0022
+    with pytest.raises(phugoid.GridTooLarge, match=r"broadcast shape \(1000000, 1000000\) is 1e\+12 points"):
+        phugoid.exact(**dict(PAPER, rm_q=a, rm_alpha=b))
+    with pytest.raises(ValueError, match="GiB"):
+        phugoid.eigenvalues("phillips", **dict(PAPER, rm_q=a, rm_alpha=b))
+    with pytest.raises(MemoryError):
+        phugoid.derivatives(**dict(MOF, cm_q=a, cm_alpha=b))

@@ -182,6 +182,8 @@ def test_from_toml_errors(tmp_path: Path) -> None:
     assert "not valid TOML" in err("[aircraft\nmass = 1") and "line 1" in err("[aircraft\nmass = 1")
     assert "line 3, column" in err("[derivatives]\nrx = 1\nrz = = 2\n")
     assert "empty case file" in err("")
+    dup = err(DIMENSIONAL_TOML.replace("cm_q = -9.95", "cm_q = -9.95\ncm_q = -9.0"))
+    assert "not valid TOML" in dup and "line 20" in dup
     assert "unknown key aero.cm_qq (did you mean cm_q?)" in err(DIMENSIONAL_TOML.replace("cm_q =", "cm_qq ="))
     assert "unknown table or key 'aeroo'" in err(DIMENSIONAL_TOML.replace("[aero]", "[aeroo]"))
     assert "aero.cl = 'high': expected a number" in err(DIMENSIONAL_TOML.replace("cl = 0.393", 'cl = "high"'))

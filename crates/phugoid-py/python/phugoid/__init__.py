@@ -34,6 +34,8 @@ from ._case import Analysis, Case, DampingSplit, ExactSolution, Mode, Ratios
 from ._sweep import Axis, SweepResult, sweep, sweep_parameters
 from ._convert import (
     STANDARD_GRAVITY,
+    GridTooLarge,
+    check_size as _check_size,
     check_method,
     check_threads,
     inputs as _inputs,
@@ -45,6 +47,7 @@ __all__ = [
     "EQUATIONS",
     "STANDARD_GRAVITY",
     "Status",
+    "GridTooLarge",
     "eigenvalues",
     "exact",
     "eigenvalues_dimensional",
@@ -96,6 +99,23 @@ class Status(enum.IntEnum):
 
     #: Alias of ``NOT_OSCILLATORY`` (the core's name, ``real``).
     REAL = 1
+
+
+# Bytes per point an array call holds at its peak (inputs expanded to columns, the core's outputs, the
+# returned arrays): the size check refuses grids that would not fit before anything is allocated.
+def _eigenvalues(method: str, inputs: dict[str, np.ndarray], per_second: bool, threads: Any) -> Any:
+    _check_size(inputs, 160)
+    return _phugoid.eigenvalues(method, inputs, per_second, threads)
+
+
+def _exact(inputs: dict[str, np.ndarray], mode: str, per_second: bool, threads: Any) -> Any:
+    _check_size(inputs, 320)
+    return _phugoid.exact(inputs, mode, per_second, threads)
+
+
+def _derivatives(inputs: dict[str, np.ndarray], threads: Any) -> Any:
+    _check_size(inputs, 256)
+    return _phugoid.derivatives(inputs, threads)
 
 
 def eigenvalues(
@@ -153,7 +173,7 @@ def eigenvalues(
         Unknown method; an argument that is None, not real numbers, non-finite, or ``rg <= 0`` (the message
         names the argument, its value and its index); shapes that do not broadcast.
     """
-    ev, st = _phugoid.eigenvalues(
+    ev, st = _eigenvalues(
         check_method(method),
         _inputs(
             "derivatives",
@@ -212,7 +232,7 @@ def exact(
     ValueError
         As :func:`eigenvalues`.
     """
-    ev, vec, st = _phugoid.exact(
+    ev, vec, st = _exact(
         _inputs(
             "derivatives",
             rx=rx,
@@ -285,7 +305,7 @@ def eigenvalues_dimensional(
     return_status: bool = False,
     threads: int | None = None,
 ) -> Any:
-    ev, st = _phugoid.eigenvalues(
+    ev, st = _eigenvalues(
         check_method(method),
         _dimensional(
             mass=mass,
@@ -361,7 +381,7 @@ def exact_dimensional(
     return_status: bool = False,
     threads: int | None = None,
 ) -> Any:
-    ev, vec, st = _phugoid.exact(
+    ev, vec, st = _exact(
         _dimensional(
             mass=mass,
             weight=weight,
@@ -438,7 +458,7 @@ def derivatives(
     thrust_z_offset: Any = None,
     threads: int | None = None,
 ) -> dict[str, Any]:
-    out = _phugoid.derivatives(
+    out = _derivatives(
         _dimensional(
             mass=mass,
             weight=weight,

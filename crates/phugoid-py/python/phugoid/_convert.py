@@ -8,7 +8,9 @@ converted; non-contiguous arrays are passed as they are (the extension reads any
 
 from __future__ import annotations
 
+import math
 import numbers
+import os
 from typing import Any
 
 import numpy as np
@@ -96,3 +98,39 @@ def check_method(method: Any) -> str:
 def scalar_or_array(a: np.ndarray) -> Any:
     """A 0-d result as a numpy scalar, as numpy's ufuncs return it; arrays as they are."""
     return a[()] if a.ndim == 0 else a
+
+
+class GridTooLarge(ValueError, MemoryError):
+    """The broadcast grid of an array call would not fit in memory: split it (e.g. :mod:`phugoid.dask`)."""
+
+
+def _available_bytes() -> int | None:
+    """Memory available to a new allocation (Linux ``MemAvailable``; physical memory elsewhere), if known."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return int(os.sysconf("SC_PHYS_PAGES")) * int(os.sysconf("SC_PAGE_SIZE"))
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def check_size(arrays: dict[str, np.ndarray], bytes_per_point: int) -> None:
+    """Refuse, before allocating, a broadcast grid whose results would not fit in memory (the size is in
+    the message). Shapes that do not broadcast are left for the extension to report with its message."""
+    try:
+        shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    except ValueError:
+        return
+    points = math.prod(shape)
+    need = points * bytes_per_point
+    have = _available_bytes()
+    if have is not None and need > have:
+        raise GridTooLarge(
+            f"broadcast shape {shape} is {points:.3g} points; evaluating it needs about {need / 2**30:.1f} GiB, "
+            f"more than the {have / 2**30:.1f} GiB available: evaluate it in pieces (slices, or phugoid.dask)"
+        )
