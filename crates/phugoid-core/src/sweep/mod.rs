@@ -20,24 +20,24 @@
 //! collects those sentences for an output header.
 //!
 //! # Columns of a [`SweepTable`]
-//! In this order (units in brackets; `1/tau` is per unit dimensionless time, Eq. 3):
+//! In this order (units in parentheses; `1/tau` is per unit dimensionless time, Eq. 3):
 //! 1. the swept parameters, by their input names ([`Parameter::name`], unit [`Parameter::unit`]);
-//! 2. for dimensional cases, what the point resolved to: `point_density` [kg/m^3], `point_cl`, `point_cd`,
-//!    `point_cd_alpha` [-, -, 1/rad] (C_L after trim, C_D and C_D,alpha after the polar);
+//! 2. for dimensional cases, what the point resolved to: `point_density` (kg/m^3), `point_cl`, `point_cd`,
+//!    `point_cd_alpha` (-, -, 1/rad) (C_L after trim, C_D and C_D,alpha after the polar);
 //! 3. for each method `m` (`exact` first, then [`crate::Method::APPROXIMATIONS`] in that order, restricted
 //!    to [`SweepSpec::methods`]):
-//!    - `m_re`, `m_im` [1/tau]: the upper-half-plane eigenvalue of the phugoid pair; empty when the pair is
+//!    - `m_re`, `m_im` (1/tau): the upper-half-plane eigenvalue of the phugoid pair; empty when the pair is
 //!      real or the method does not apply;
-//!    - `m_dominant_re` [1/tau]: the real part of the dominant root (the larger real root of a real pair),
+//!    - `m_dominant_re` (1/tau): the real part of the dominant root (the larger real root of a real pair),
 //!      filled whenever the method applies;
-//!    - `m_oscillatory`, `m_divergent` [flag];
-//!    - `m_damping_ratio` [-]: `-(l1 + l2) / (2 sqrt(l1 l2))` with its sign (negative when divergent);
+//!    - `m_oscillatory`, `m_divergent` (flag);
+//!    - `m_damping_ratio` (-): `-(l1 + l2) / (2 sqrt(l1 l2))` with its sign (negative when divergent);
 //!      empty for real roots of opposite sign;
-//!    - `m_period_s` [s] (only when the scales V0, cbar are known): `2 pi / omega_d`;
-//! 4. `exact_real_root_1`, `exact_real_root_2` [1/tau]: the two real roots of a real exact phugoid pair
+//!    - `m_period_s` (s) (only when the scales V0, cbar are known): `2 pi / omega_d`;
+//! 4. `exact_real_root_1`, `exact_real_root_2` (1/tau): the two real roots of a real exact phugoid pair
 //!    (smaller first), empty when oscillatory;
-//! 5. `stability_ratio`, `pitch_damping_ratio`, `phase_divergence_ratio` [-]: R_s, R_d, R_p of Eqs. (35)-(37);
-//! 6. `damping_drag`, `damping_pitch`, `damping_phase`, `damping_total` [1/tau]: the split of phugoid damping
+//! 5. `stability_ratio`, `pitch_damping_ratio`, `phase_divergence_ratio` (-): R_s, R_d, R_p of Eqs. (35)-(37);
+//! 6. `damping_drag`, `damping_pitch`, `damping_phase`, `damping_total` (1/tau): the split of phugoid damping
 //!    `-Re(lambda)` of Eq. (38) (drag `R_g C_D/C_L`, pitch `R_g R_d`, phase `-R_g R_p`) when C_D/C_L is
 //!    known, of Eq. (34) otherwise;
 //! 7. when the scales are known, the same in 1/s: `damping_drag_per_s`, `damping_pitch_per_s`,
