@@ -328,17 +328,32 @@ fn write_rows(w: &mut dyn Write, table: &SweepTable, format: Format) -> Result<(
     let mut buf = ryu::Buffer::new();
     match format {
         Format::Csv => {
-            let mut csv = csv::Writer::from_writer(Vec::with_capacity(512 * table.rows));
-            for i in 0..table.rows {
-                for c in &table.columns {
-                    csv.write_field(cell(&mut buf, c.kind, c.values[i]))?;
-                }
-                for s in &table.statuses {
-                    csv.write_field(s.values[i].code())?;
-                }
-                csv.write_record(None::<&[u8]>)?;
+            // Blocks of rows are formatted in parallel, then written in order: the text does not depend on
+            // the thread count.
+            use rayon::prelude::*;
+            const BLOCK: usize = 4096;
+            let starts: Vec<usize> = (0..table.rows).step_by(BLOCK).collect();
+            let blocks: Vec<Result<Vec<u8>, UserError>> = starts
+                .par_iter()
+                .map(|&start| {
+                    let end = (start + BLOCK).min(table.rows);
+                    let mut buf = ryu::Buffer::new();
+                    let mut csv = csv::Writer::from_writer(Vec::with_capacity(512 * (end - start)));
+                    for i in start..end {
+                        for c in &table.columns {
+                            csv.write_field(cell(&mut buf, c.kind, c.values[i]))?;
+                        }
+                        for s in &table.statuses {
+                            csv.write_field(s.values[i].code())?;
+                        }
+                        csv.write_record(None::<&[u8]>)?;
+                    }
+                    csv.into_inner().map_err(|e| UserError(e.to_string()))
+                })
+                .collect();
+            for block in blocks {
+                w.write_all(&block?)?;
             }
-            w.write_all(&csv.into_inner().map_err(|e| UserError(e.to_string()))?)?;
         }
         Format::Jsonl => {
             let mut line = String::with_capacity(4096);
