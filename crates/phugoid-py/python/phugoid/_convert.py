@@ -19,7 +19,7 @@ import numpy as np
 STANDARD_GRAVITY = 9.80665
 
 
-def _index(idx: tuple[int, ...]) -> str:
+def _index(idx: tuple[Any, ...]) -> str:
     return "[" + ", ".join(str(int(i)) for i in idx) + "]" if idx else ""
 
 
