@@ -94,7 +94,7 @@ pub fn discussion_case() -> DimensionalSpec {
 }
 
 /// The paper's Discussion as a sweep: airspeed from 25 to 120 m/s (96 points) of the trimmed
-/// [`discussion_case`]. Drag damping (Eq. 41) has a minimum near 45 m/s, pitch and phase damping
+/// [`discussion_case`]. Drag damping (Eq. 41) has a minimum near 60 m/s, pitch and phase damping
 /// (Eqs. 46-47) grow as 1/V0^3 towards low speed, and below about 51 m/s the negative phase damping makes
 /// the exact phugoid divergent ([`super::Sweep::crossings`] with [`super::Event::Divergence`] finds it).
 pub fn discussion() -> SweepSpec {
