@@ -272,13 +272,24 @@ fn format_rows(
     out.into_inner().map_err(|e| UserError(e.to_string()))
 }
 
-/// Run `phugoid batch`.
-pub fn run(args: Args) -> Result<(), UserError> {
-    let file = args.table.display().to_string();
-    let bytes =
-        std::fs::read(&args.table).map_err(|e| UserError(format!("cannot read {file}: {e}")))?;
+/// A CSV table read and every row turned into a model (or the reason it cannot be).
+pub struct Table {
+    /// How the columns are used.
+    header: Header,
+    /// The records as read (carried through to the output).
+    pub records: Vec<csv::StringRecord>,
+    /// The line of each record in the file (1-based; the header is line 1).
+    pub lines: Vec<u64>,
+    /// Each row's model, or a message naming the column, the value and what was expected.
+    pub models: Vec<Result<Model, String>>,
+}
+
+/// Read a CSV table of cases from `bytes` (`file` names it in messages). A UTF-8 byte-order mark and CRLF
+/// line ends are accepted. Errors for the whole table (empty, bad header, CSV syntax) are returned; a bad
+/// row is a per-row message in [`Table::models`].
+pub fn read_table(bytes: &[u8], file: &str) -> Result<Table, UserError> {
     // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first column's name.
-    let body = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(&bytes);
+    let body = bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes);
     if body.iter().all(u8::is_ascii_whitespace) {
         return Err(UserError(format!(
             "{file}: the file is empty: expected a CSV table with a header row"
@@ -292,7 +303,7 @@ pub fn run(args: Args) -> Result<(), UserError> {
         .headers()
         .map_err(|e| UserError(format!("{file}: {e}")))?
         .clone();
-    let header = Header::new(&head, &file)?;
+    let header = Header::new(&head, file)?;
 
     let mut records = Vec::new();
     let mut lines = Vec::new();
@@ -311,8 +322,26 @@ pub fn run(args: Args) -> Result<(), UserError> {
             "{file}: no data rows after the header: expected at least one case"
         )));
     }
+    let models = records.par_iter().map(|r| header.model(r)).collect();
+    Ok(Table {
+        header,
+        records,
+        lines,
+        models,
+    })
+}
 
-    let parsed: Vec<Result<Model, String>> = records.par_iter().map(|r| header.model(r)).collect();
+/// Run `phugoid batch`.
+pub fn run(args: Args) -> Result<(), UserError> {
+    let file = args.table.display().to_string();
+    let bytes =
+        std::fs::read(&args.table).map_err(|e| UserError(format!("cannot read {file}: {e}")))?;
+    let Table {
+        header,
+        records,
+        lines,
+        models: parsed,
+    } = read_table(&bytes, &file)?;
     let mut bad: Vec<BadRow> = parsed
         .iter()
         .zip(&lines)

@@ -2,15 +2,8 @@
 //!
 //! A thin shell over `phugoid-core`: argument parsing, file formats and reports; no numerics.
 
-mod analyze;
-mod batch;
-mod case_file;
-mod output;
-mod plot;
-mod report;
-mod sweep;
-
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+use phugoid_cli::{analyze, batch, output, sweep, UserError};
 use std::process::ExitCode;
 
 /// The phugoid of a conventional airplane: exact solution of the linearized longitudinal equations and the
@@ -30,16 +23,6 @@ enum Command {
     Sweep(sweep::Args),
     /// Evaluate every row of a CSV table of cases.
     Batch(batch::Args),
-}
-
-/// A failure a user can act on: printed as one line on stderr, exit code 2.
-#[derive(Debug)]
-pub struct UserError(pub String);
-
-impl<E: std::fmt::Display> From<E> for UserError {
-    fn from(e: E) -> Self {
-        UserError(e.to_string())
-    }
 }
 
 fn main() -> ExitCode {
