@@ -291,3 +291,10 @@ def test_a_grid_too_large_for_memory_is_refused_with_its_size() -> None:
         phugoid.eigenvalues("phillips", **dict(PAPER, rm_q=a, rm_alpha=b))
     with pytest.raises(MemoryError):
         phugoid.derivatives(**dict(MOF, cm_q=a, cm_alpha=b))
+
+
+def test_nan_cd_over_cl_is_an_error_even_where_unused() -> None:
+    with pytest.raises(ValueError, match=r"^cd_over_cl = NaN: expected a finite number"):
+        phugoid.eigenvalues("exact", **PAPER, cd_over_cl=np.nan)
+    with pytest.raises(ValueError, match=r"^cd_over_cl\[1\] = inf"):
+        phugoid.eigenvalues("bloy", **PAPER, cd_over_cl=[0.1, np.inf])

@@ -162,6 +162,7 @@ fn run_batch(
     let mut ev = vec![NAN; n];
     let mut unit = vec![(); n];
     let scales = soa.scales();
+    let cd_over_cl = soa.cd_over_cl();
     parallel::for_chunks(
         &mut ev,
         &mut unit,
@@ -171,6 +172,11 @@ fn run_batch(
         |start, ev, _, st| {
             for (j, (e, s)) in ev.iter_mut().zip(st.iter()).enumerate() {
                 let i = start + j;
+                // C_D/C_L is checked even where the method does not use it: a NaN input is an error.
+                if let Some(r) = cd_over_cl {
+                    phugoid_core::error::finite("derivatives.cd_over_cl", r[i])
+                        .map_err(|e| (i, e))?;
+                }
                 let scale = match scales {
                     Some((v, c)) => Some(
                         ReferenceScales::new(MetersPerSecond(v[i]), Meters(c[i]))
@@ -223,7 +229,7 @@ fn eigenvalues<'py>(
     let method: Method = method
         .parse()
         .map_err(|e: phugoid_core::approx::UnknownMethod| PyValueError::new_err(e.to_string()))?;
-    let pool = parallel::pool(threads).map_err(PyValueError::new_err)?;
+    let pool = parallel::array_pool(threads).map_err(PyValueError::new_err)?;
     let (names, arrays) = read_inputs(inputs)?;
     let views = views(&arrays);
     let (shape, b) = py.detach(move || -> PyResult<_> {
@@ -272,7 +278,7 @@ fn exact_arrays<'py>(
             )))
         }
     };
-    let pool = parallel::pool(threads).map_err(PyValueError::new_err)?;
+    let pool = parallel::array_pool(threads).map_err(PyValueError::new_err)?;
     let (names, arrays) = read_inputs(inputs)?;
     let views = views(&arrays);
     let (shape, b) = py.detach(move || -> PyResult<_> {
@@ -311,7 +317,7 @@ fn derivatives<'py>(
     inputs: &Bound<'py, PyDict>,
     threads: Option<usize>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let pool = parallel::pool(threads).map_err(PyValueError::new_err)?;
+    let pool = parallel::array_pool(threads).map_err(PyValueError::new_err)?;
     let (names, arrays) = read_inputs(inputs)?;
     let views = views(&arrays);
     let (shape, out) = py.detach(move || -> PyResult<_> {

@@ -39,6 +39,13 @@ pub fn pool(threads: Option<usize>) -> Result<Option<Arc<ThreadPool>>, String> {
     Ok(Some(p))
 }
 
+/// The pool for an array call: as [`pool`], except that one thread is the calling one (the loops then run
+/// serially, with the GIL released): no pool, no hand-off.
+pub fn array_pool(threads: Option<usize>) -> Result<Option<Arc<ThreadPool>>, String> {
+    let p = pool(threads)?;
+    Ok(if threads == Some(1) { None } else { p })
+}
+
 /// Run `f` in `pool` (or the global pool).
 pub fn install<R: Send>(pool: &Option<Arc<ThreadPool>>, f: impl FnOnce() -> R + Send) -> R {
     match pool {
