@@ -15,6 +15,9 @@ One airplane: :class:`Case` (keyword arguments or :meth:`Case.from_toml`) and it
 (:class:`Analysis`: the exact phugoid and short period, every approximation, the ratios of Eqs. (35)-(37) and
 the damping split of Eqs. (40)-(47)).
 
+Sweeps as the CLI's ``phugoid sweep`` runs them (the core's sweep engine, mode tracking, the paper's figures):
+:func:`sweep`, returning a :class:`SweepResult` (a dict of numpy columns; ``.to_pandas()``).
+
 Dimensionless eigenvalues are per unit dimensionless time ``tau = 2 V0 t / cbar`` (Eq. 3); ``per_second=True``
 converts them to 1/s. Inputs are SI: kg, N, m, m^2, kg m^2, m/s, kg/m^3, m/s^2, rad; coefficient slopes per rad.
 
