@@ -24,14 +24,42 @@
 //! prints them (unit 2-norm, Δζ real and positive), six complex values per point in the order
 //! `(v, alpha, q, xi, zeta, theta)`, point after point.
 
+
+// Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
+#![allow(clippy::needless_range_loop)]
+
 use crate::approx::{self, Method};
 use crate::error::InputError;
+use crate::exact::structured::{KernelRoots, Lanes, Real};
 use crate::exact::{self, structured, Fallback};
 use crate::mode::{ModeSolution, Roots};
 use crate::system::Eigenvector;
 use crate::{Derivatives, Model};
 use num_complex::Complex64;
 use rayon::prelude::*;
+
+/// Airplanes solved side by side in the straight-line kernel (independent work for the processor's
+/// pipelines, and SIMD where the compiler finds it).
+const LANES: usize = 8;
+
+/// `LANES` consecutive values of a slice (at least `LANES` long).
+#[inline(always)]
+fn lanes_of(x: &[f64]) -> Lanes<LANES> {
+    let mut r = [0.0; LANES];
+    r.copy_from_slice(&x[..LANES]);
+    Lanes(r)
+}
+
+/// The derivatives of points `i0 .. i0 + LANES`, lane-wise.
+#[inline(always)]
+fn lanes_at(cols: &DerivativeColumns, i0: usize) -> [Lanes<LANES>; 8] {
+    let c = cols.columns();
+    let mut x = [Lanes([0.0; LANES]); 8];
+    for j in 0..8 {
+        x[j] = lanes_of(&c[j][i0..]);
+    }
+    x
+}
 
 /// Per-point status codes (see the module documentation).
 pub mod status {
@@ -406,6 +434,108 @@ where
     }
 }
 
+/// Passes 1-2 of [`exact_chunk`], compiled twice: for the baseline x86-64 target (SSE2, 2 lanes per
+/// instruction) and with AVX2 (4 lanes), chosen at run time. Both use only IEEE add, mul, div and sqrt (no
+/// fused multiply-add), so their results are bit for bit the same.
+fn structured_passes(
+    cols: &DerivativeColumns,
+    ph: &mut ModeOutput,
+    sp: Option<&mut ModeOutput>,
+    reason: &mut [u8],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor supports AVX2, checked just above.
+            unsafe { structured_passes_avx2(cols, ph, sp, reason) };
+            return;
+        }
+    }
+    structured_passes_inline(cols, ph, sp, reason)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn structured_passes_avx2(
+    cols: &DerivativeColumns,
+    ph: &mut ModeOutput,
+    sp: Option<&mut ModeOutput>,
+    reason: &mut [u8],
+) {
+    structured_passes_inline(cols, ph, sp, reason)
+}
+
+/// Pass 1: roots, branch-free, [`LANES`] airplanes at a time, the remainder one by one. Pass 2: the
+/// closed-form eigenvectors. Marks in `reason` the points pass 3 must solve by the generic path.
+// Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn structured_passes_inline(
+    cols: &DerivativeColumns,
+    ph: &mut ModeOutput,
+    mut sp: Option<&mut ModeOutput>,
+    reason: &mut [u8],
+) {
+    let n = cols.len();
+    let full = n - n % LANES;
+    let polish_sp = sp.is_some();
+    let mut write = |i: usize, k: KernelRoots<f64>| {
+        ph.re[i] = k.ph_re;
+        ph.im[i] = k.ph_im;
+        reason[i] = k.reason as u8;
+        if let Some(sp) = sp.as_deref_mut() {
+            let real = k.sp_im == 0.0;
+            // The dominant real root is the larger one.
+            sp.re[i] = if real { k.sp_re.max(k.sp_re2) } else { k.sp_re };
+            sp.im[i] = k.sp_im;
+            sp.status[i] = if real {
+                status::REAL
+            } else {
+                status::OSCILLATORY
+            };
+        }
+    };
+    for i0 in (0..full).step_by(LANES) {
+        let x = lanes_at(cols, i0);
+        let k = if polish_sp {
+            structured::kernel_lanes::<Lanes<LANES>, true>(&x)
+        } else {
+            structured::kernel_lanes::<Lanes<LANES>, false>(&x)
+        };
+        for l in 0..LANES {
+            write(
+                i0 + l,
+                KernelRoots {
+                    ph_re: k.ph_re.0[l],
+                    ph_im: k.ph_im.0[l],
+                    sp_re: k.sp_re.0[l],
+                    sp_im: k.sp_im.0[l],
+                    sp_re2: k.sp_re2.0[l],
+                    reason: k.reason.0[l],
+                },
+            );
+        }
+    }
+    for i in full..n {
+        let k = if polish_sp {
+            structured::kernel::<true>(&cols.array(i))
+        } else {
+            structured::kernel::<false>(&cols.array(i))
+        };
+        write(i, k);
+    }
+    ph.status.fill(status::OSCILLATORY);
+    // Pass 2: closed-form eigenvectors.
+    if let Some(v) = ph.vector.as_deref_mut() {
+        vectors(cols, ph.re, ph.im, v, reason);
+    }
+    if let Some(sp) = sp {
+        if let Some(v) = sp.vector.as_deref_mut() {
+            vectors(cols, sp.re, sp.im, v, reason);
+        }
+    }
+}
+
 /// One chunk of [`exact_modes`]: the straight-line structured pass, then the generic path where needed.
 // Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
 #[allow(clippy::needless_range_loop)]
@@ -416,41 +546,7 @@ fn exact_chunk(
 ) -> BatchStats {
     let n = cols.len();
     let mut reason = vec![0u8; n];
-    // Pass 1: roots, branch-free, over the whole chunk.
-    if let Some(sp) = sp.as_deref_mut() {
-        for i in 0..n {
-            let k = structured::kernel::<true>(&cols.array(i));
-            ph.re[i] = k.ph_re;
-            ph.im[i] = k.ph_im;
-            let real = k.sp_im == 0.0;
-            // The dominant real root is the larger one.
-            sp.re[i] = if real { k.sp_re.max(k.sp_re2) } else { k.sp_re };
-            sp.im[i] = k.sp_im;
-            sp.status[i] = if real {
-                status::REAL
-            } else {
-                status::OSCILLATORY
-            };
-            reason[i] = k.reason;
-        }
-    } else {
-        for i in 0..n {
-            let k = structured::kernel::<false>(&cols.array(i));
-            ph.re[i] = k.ph_re;
-            ph.im[i] = k.ph_im;
-            reason[i] = k.reason;
-        }
-    }
-    ph.status.fill(status::OSCILLATORY);
-    // Pass 2: closed-form eigenvectors.
-    if let Some(v) = ph.vector.as_deref_mut() {
-        vectors(cols, ph.re, ph.im, v, &mut reason);
-    }
-    if let Some(sp) = sp.as_deref_mut() {
-        if let Some(v) = sp.vector.as_deref_mut() {
-            vectors(cols, sp.re, sp.im, v, &mut reason);
-        }
-    }
+    structured_passes(cols, ph, sp.as_deref_mut(), &mut reason);
     // Pass 3: the generic path where the structured one did not apply.
     let mut stats = BatchStats {
         points: n,
@@ -495,6 +591,7 @@ fn exact_chunk(
 
 /// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk; marks
 /// [`Fallback::DegenerateVector`] where the formula cancels (unless another reason is already set).
+#[inline(always)]
 fn vectors(
     cols: &DerivativeColumns,
     re: &[f64],
@@ -502,33 +599,74 @@ fn vectors(
     out: &mut [Complex64],
     reason: &mut [u8],
 ) {
-    for i in 0..re.len() {
-        let x = cols.array(i);
-        let (w, sound) = structured::raw_vector(&x, re[i], im[i]);
-        // Paper normalization inline (unit 2-norm, zeta real positive); where zeta is (nearly) zero the
-        // shared `normalize` picks the anchor instead.
-        let norm2: f64 = w.iter().map(|c| c * c).sum();
-        let (zr, zi) = (w[8], w[9]);
-        let zeta = (zr * zr + zi * zi).sqrt();
-        let norm = norm2.sqrt();
-        let dst = &mut out[6 * i..6 * i + 6];
-        if zeta > 1e-12 * norm {
-            // Multiply by conj(zeta) / (|zeta| |w|).
-            let f = 1.0 / (zeta * norm);
-            let (pr, pi) = (zr * f, -zi * f);
-            for (k, c) in dst.iter_mut().enumerate() {
-                let (a, b) = (w[2 * k], w[2 * k + 1]);
-                *c = Complex64::new(a * pr - b * pi, a * pi + b * pr);
+    let n = re.len();
+    let full = n - n % LANES;
+    for i0 in (0..full).step_by(LANES) {
+        let x = lanes_at(cols, i0);
+        let lr = lanes_of(&re[i0..i0 + LANES]);
+        let li = lanes_of(&im[i0..i0 + LANES]);
+        let (w, sound) = structured::raw_vector_lanes(&x, lr, li);
+        let (norm, zeta, pr, pi) = normalization(&w);
+        for l in 0..LANES {
+            let mut wl = [0.0; 12];
+            for k in 0..12 {
+                wl[k] = w[k].0[l];
             }
-            dst[4].im = 0.0;
-        } else {
-            let v = Eigenvector::from_fn(|k, _| Complex64::new(w[2 * k], w[2 * k + 1]));
-            write_vector(dst, crate::system::normalize(&v).as_ref());
+            let i = i0 + l;
+            finish_vector(
+                &wl,
+                (norm.0[l], zeta.0[l], pr.0[l], pi.0[l]),
+                sound.0[l],
+                &mut out[6 * i..6 * i + 6],
+                &mut reason[i],
+            );
         }
-        let ok = sound && norm.is_finite();
-        if reason[i] == 0 && !ok {
-            reason[i] = Fallback::DegenerateVector.code();
+    }
+    for i in full..n {
+        let (w, sound) = structured::raw_vector(&cols.array(i), re[i], im[i]);
+        let nz = normalization(&w);
+        finish_vector(&w, nz, sound, &mut out[6 * i..6 * i + 6], &mut reason[i]);
+    }
+}
+
+/// The paper normalization's factors (unit 2-norm, zeta real positive): `|w|`, `|zeta|` and the phase
+/// `conj(zeta) / (|zeta| |w|)`, lane-wise.
+#[inline(always)]
+fn normalization<T: Real>(w: &[T; 12]) -> (T, T, T, T) {
+    let mut norm2 = w[0] * w[0];
+    for c in &w[1..] {
+        norm2 = norm2 + *c * *c;
+    }
+    let (zr, zi) = (w[8], w[9]);
+    let zeta = (zr * zr + zi * zi).sqrt();
+    let norm = norm2.sqrt();
+    let f = T::splat(1.0) / (zeta * norm);
+    (norm, zeta, zr * f, -zi * f)
+}
+
+/// Write one normalized vector; where zeta is (nearly) zero the shared [`crate::system::normalize`] picks
+/// the anchor instead. Marks [`Fallback::DegenerateVector`] where the formula cancels.
+#[inline(always)]
+fn finish_vector(
+    w: &[f64; 12],
+    (norm, zeta, pr, pi): (f64, f64, f64, f64),
+    sound: bool,
+    dst: &mut [Complex64],
+    reason: &mut u8,
+) {
+    if zeta > 1e-12 * norm {
+        for (k, c) in dst.iter_mut().enumerate() {
+            let (a, b) = (w[2 * k], w[2 * k + 1]);
+            *c = Complex64::new(a * pr - b * pi, a * pi + b * pr);
         }
+        // Real by construction; clear what rounding leaves.
+        dst[4].im = 0.0;
+    } else {
+        let v = Eigenvector::from_fn(|k, _| Complex64::new(w[2 * k], w[2 * k + 1]));
+        write_vector(dst, crate::system::normalize(&v).as_ref());
+    }
+    if *reason == 0 && !(sound && norm.is_finite()) {
+        *reason = Fallback::DegenerateVector.code();
     }
 }
 

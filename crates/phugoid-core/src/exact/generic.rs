@@ -1,8 +1,8 @@
 //! The generic exact solution of Eq. (1): all six eigenvalues, the phugoid and short-period pairs, their
 //! eigenvectors.
 //!
-//! This is the generic path: nalgebra's real Schur decomposition of the 6x6 matrix for the eigenvalues and
-//! the null space of `A - lambda I` (complex SVD) for each eigenvector. It makes no use of the structure of
+//! This is the generic path: nalgebra's real Schur decomposition of the balanced 6x6 matrix for the
+//! eigenvalues and the null space of `A - lambda I` (complex SVD) for each eigenvector. It makes no use of the structure of
 //! Eq. (1) and is the reference every faster or approximate solver is checked against.
 //!
 //! Identification does not rely on the order the solver returns. Eq. (1) has two rigid-body roots at zero
@@ -24,15 +24,66 @@ use num_complex::Complex64;
 /// Maximum QR sweeps of the Schur decomposition; far above what a 6x6 needs, a bound for pathological input.
 const MAX_SCHUR_ITERATIONS: usize = 10_000;
 
-/// The six eigenvalues of Eq. (1), unordered, by nalgebra's real Schur decomposition.
+/// The six eigenvalues of Eq. (1), unordered, by nalgebra's real Schur decomposition of the balanced
+/// matrix (see [`balance`]).
 pub fn eigenvalues(d: &Derivatives) -> Result<[Complex64; 6], Error> {
-    let a = system_matrix(d);
+    let mut a = system_matrix(d);
+    balance(&mut a);
     let schur =
         Schur::try_new(a, f64::EPSILON, MAX_SCHUR_ITERATIONS).ok_or(Error::NoConvergence {
             what: "the Schur decomposition of Eq. (1)",
         })?;
     let ev = schur.complex_eigenvalues();
     Ok([ev[0], ev[1], ev[2], ev[3], ev[4], ev[5]])
+}
+
+/// Sweeps of [`balance`] at most (it converges in a few; the bound only guarantees termination).
+const MAX_BALANCE_SWEEPS: usize = 64;
+
+/// Balance `a` in place by a diagonal similarity `D^-1 A D` (Parlett and Reinsch, as LAPACK's `dgebal`
+/// scaling step), `D` made of powers of two so that the scaling is exact and the eigenvalues are unchanged.
+///
+/// Why: the Schur decomposition's backward error is about `eps |A|`, and in Eq. (1) `|A|` is set by the unit
+/// entries of the kinematic rows (order 1) while the phugoid eigenvalue is of order 1e-3 or less. Without
+/// balancing that leaves relative errors up to about 1e-10 in the phugoid (checked against 60-digit
+/// eigenvalues in `tests/structured_reference.rs`); balanced, the rows and columns have comparable norms and
+/// the error is near rounding.
+pub fn balance(a: &mut Matrix6<f64>) {
+    const RADIX: f64 = 2.0;
+    for _ in 0..MAX_BALANCE_SWEEPS {
+        let mut converged = true;
+        for i in 0..6 {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in (0..6).filter(|&j| j != i) {
+                c += a[(j, i)].abs();
+                r += a[(i, j)].abs();
+            }
+            // A zero row or column (the rigid-body states) is left alone.
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let total = c + r;
+            let mut f = 1.0;
+            while c < r / RADIX {
+                f *= RADIX;
+                c *= RADIX * RADIX;
+            }
+            while c > r * RADIX {
+                f /= RADIX;
+                c /= RADIX * RADIX;
+            }
+            if (c + r) / f < 0.95 * total {
+                converged = false;
+                for j in 0..6 {
+                    a[(i, j)] /= f;
+                    a[(j, i)] *= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
 }
 
 /// The rigid-body pair removed and the four dynamic roots paired: `(phugoid, short_period)`.

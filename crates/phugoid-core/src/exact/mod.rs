@@ -57,7 +57,11 @@ pub fn solve(d: &Derivatives) -> Result<ExactSolution, Error> {
 
 /// [`solve`], and which solver answered (for fallback statistics).
 pub fn solve_with_path(d: &Derivatives) -> Result<(ExactSolution, Path), Error> {
-    d.validate()?;
+    // The cheap test first; `validate` (which formats field names) only to name what is wrong.
+    let valid = d.to_array().iter().all(|x| x.is_finite()) && d.rg > 0.0;
+    if !valid {
+        d.validate()?;
+    }
     match structured::solve(d) {
         Ok(solution) => Ok((solution, Path::Structured)),
         Err(reason) => generic::solve(d).map(|s| (s, Path::Fallback(reason))),

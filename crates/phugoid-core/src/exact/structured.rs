@@ -46,27 +46,39 @@
 //! or anything is not finite. The phugoid is the pair with the lower undamped natural frequency, as in
 //! [`super::identify_modes`], so both paths identify the modes alike.
 
+
+// Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
+#![allow(clippy::needless_range_loop)]
+
 use super::ExactSolution;
 use crate::mode::{ModeSolution, Roots};
 use crate::system::{normalize, Eigenvector};
 use crate::units::PerTau;
 use crate::Derivatives;
 use num_complex::Complex64;
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-/// Newton steps on the phugoid root from Eq. (34). From a 1% start, quadratic convergence reaches rounding
-/// level in four; the rest is margin for starts up to tens of percent off, and the last two steps are the
-/// convergence test.
-pub const PHUGOID_ITERATIONS: usize = 7;
+/// Newton steps on the phugoid root from Eq. (34) (or the low-frequency quadratic). From a 1% start,
+/// quadratic convergence reaches rounding level in three or four; the rest is margin for starts some tens
+/// of percent off, and the last step is the convergence test.
+pub const PHUGOID_ITERATIONS: usize = 6;
 
 /// Newton steps polishing each short-period root from the deflated quadratic (already accurate to about
 /// the phugoid's relative error times the mode separation).
 pub const SHORT_PERIOD_ITERATIONS: usize = 3;
 
-/// Converged when each of the last two Newton steps is at most this fraction of the root's magnitude.
-pub const STEP_TOLERANCE: f64 = 1e-12;
+/// Converged only when the last Newton step is at most this fraction of the root's magnitude (with quadratic
+/// convergence the error left is then of the order of its square).
+pub const STEP_TOLERANCE: f64 = 1e-10;
 
 /// Modes taken as well separated when `omega_n(phugoid) <= SEPARATION * omega_n(short period)`.
 pub const SEPARATION: f64 = 0.3;
+
+/// The last Newton step must be at most this fraction of the one before (quadratic convergence under way)...
+pub const CONTRACTION: f64 = 0.1;
+
+/// ... or at most this fraction of the root (rounding level, where steps no longer contract).
+pub const NOISE_FLOOR: f64 = 1e-14;
 
 /// Bound on the Horner residual `|P(lambda)|` in units of `eps * sum |c_k| |lambda|^k` (its rounding bound).
 const RESIDUAL_BOUND: f64 = 64.0;
@@ -139,6 +151,186 @@ pub fn quartic(d: &Derivatives) -> [f64; 4] {
 
 #[inline(always)]
 fn quartic_of(x: &[f64; 8]) -> [f64; 4] {
+    quartic_lanes::<f64>(x)
+}
+
+/// Arithmetic the kernel is written in: `f64` for one airplane, [`Lanes`] for several at once (the same
+/// code; independent airplanes in lanes give the processor independent work and the compiler SIMD).
+pub(crate) trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    type Mask: Copy
+        + BitAnd<Output = Self::Mask>
+        + BitOr<Output = Self::Mask>
+        + Not<Output = Self::Mask>;
+    fn splat(x: f64) -> Self;
+    fn sqrt(self) -> Self;
+    fn abs(self) -> Self;
+    fn max(self, other: Self) -> Self;
+    fn lt(self, other: Self) -> Self::Mask;
+    fn le(self, other: Self) -> Self::Mask;
+    fn ne(self, other: Self) -> Self::Mask;
+    fn finite(self) -> Self::Mask;
+    fn select(mask: Self::Mask, yes: Self, no: Self) -> Self;
+}
+
+impl Real for f64 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        f64::max(self, other)
+    }
+    #[inline(always)]
+    fn lt(self, other: Self) -> bool {
+        self < other
+    }
+    #[inline(always)]
+    fn le(self, other: Self) -> bool {
+        self <= other
+    }
+    #[inline(always)]
+    fn ne(self, other: Self) -> bool {
+        self != other
+    }
+    #[inline(always)]
+    fn finite(self) -> bool {
+        self.is_finite()
+    }
+    #[inline(always)]
+    fn select(mask: bool, yes: Self, no: Self) -> Self {
+        if mask {
+            yes
+        } else {
+            no
+        }
+    }
+}
+
+/// `L` airplanes side by side.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Lanes<const L: usize>(pub [f64; L]);
+
+/// A lane-wise condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LaneMask<const L: usize>(pub [bool; L]);
+
+macro_rules! lane_op {
+    ($tr:ident, $f:ident, $op:tt, $ty:ident, $el:ty) => {
+        impl<const L: usize> $tr for $ty<L> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                let mut r = self.0;
+                for i in 0..L {
+                    r[i] = self.0[i] $op o.0[i];
+                }
+                $ty(r)
+            }
+        }
+    };
+}
+lane_op!(Add, add, +, Lanes, f64);
+lane_op!(Sub, sub, -, Lanes, f64);
+lane_op!(Mul, mul, *, Lanes, f64);
+lane_op!(Div, div, /, Lanes, f64);
+lane_op!(BitAnd, bitand, &, LaneMask, bool);
+lane_op!(BitOr, bitor, |, LaneMask, bool);
+
+impl<const L: usize> Neg for Lanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Lanes(self.0.map(|x| -x))
+    }
+}
+
+impl<const L: usize> Not for LaneMask<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        LaneMask(self.0.map(|x| !x))
+    }
+}
+
+impl<const L: usize> Real for Lanes<L> {
+    type Mask = LaneMask<L>;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        Lanes([x; L])
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        Lanes(self.0.map(f64::sqrt))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Lanes(self.0.map(f64::abs))
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        let mut r = self.0;
+        for i in 0..L {
+            r[i] = self.0[i].max(o.0[i]);
+        }
+        Lanes(r)
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> Self::Mask {
+        let mut r = [false; L];
+        for i in 0..L {
+            r[i] = self.0[i] < o.0[i];
+        }
+        LaneMask(r)
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> Self::Mask {
+        let mut r = [false; L];
+        for i in 0..L {
+            r[i] = self.0[i] <= o.0[i];
+        }
+        LaneMask(r)
+    }
+    #[inline(always)]
+    fn ne(self, o: Self) -> Self::Mask {
+        let mut r = [false; L];
+        for i in 0..L {
+            r[i] = self.0[i] != o.0[i];
+        }
+        LaneMask(r)
+    }
+    #[inline(always)]
+    fn finite(self) -> Self::Mask {
+        LaneMask(self.0.map(f64::is_finite))
+    }
+    #[inline(always)]
+    fn select(m: Self::Mask, yes: Self, no: Self) -> Self {
+        let mut r = no.0;
+        for i in 0..L {
+            r[i] = if m.0[i] { yes.0[i] } else { no.0[i] };
+        }
+        Lanes(r)
+    }
+}
+
+#[inline(always)]
+fn quartic_lanes<T: Real>(x: &[T; 8]) -> [T; 4] {
     let [rx, rz, rm, rg, rxa, rza, rma, rmq] = *x;
     let s = rza + rmq;
     let p = rza * rmq - rma;
@@ -150,187 +342,208 @@ fn quartic_of(x: &[f64; 8]) -> [f64; 4] {
     ]
 }
 
-/// One complex Newton step on the quartic at `z = (zr, zi)`: returns the step `P(z)/P'(z)` and `P(z)`.
+/// `P(z)` by Horner in complex arithmetic.
 #[inline(always)]
-fn newton_step(c: &[f64; 4], zr: f64, zi: f64) -> (f64, f64, f64, f64) {
+fn horner<T: Real>(c: &[T; 4], zr: T, zi: T) -> (T, T) {
     let [c3, c2, c1, c0] = *c;
-    // Horner for P.
     let (mut pr, mut pi) = (zr + c3, zi);
     (pr, pi) = (pr * zr - pi * zi + c2, pr * zi + pi * zr);
     (pr, pi) = (pr * zr - pi * zi + c1, pr * zi + pi * zr);
-    (pr, pi) = (pr * zr - pi * zi + c0, pr * zi + pi * zr);
-    // Horner for P'.
-    let (mut dr, mut di) = (4.0 * zr + 3.0 * c3, 4.0 * zi);
-    (dr, di) = (dr * zr - di * zi + 2.0 * c2, dr * zi + di * zr);
+    (pr * zr - pi * zi + c0, pr * zi + pi * zr)
+}
+
+/// One complex Newton step on the quartic at `z = (zr, zi)`: the step `P(z)/P'(z)`.
+#[inline(always)]
+fn newton_step<T: Real>(c: &[T; 4], zr: T, zi: T) -> (T, T) {
+    let [c3, c2, c1, _] = *c;
+    let (pr, pi) = horner(c, zr, zi);
+    let (mut dr, mut di) = (T::splat(4.0) * zr + T::splat(3.0) * c3, T::splat(4.0) * zi);
+    (dr, di) = (dr * zr - di * zi + T::splat(2.0) * c2, dr * zi + di * zr);
     (dr, di) = (dr * zr - di * zi + c1, dr * zi + di * zr);
-    let inv = 1.0 / (dr * dr + di * di);
-    ((pr * dr + pi * di) * inv, (pi * dr - pr * di) * inv, pr, pi)
+    let inv = T::splat(1.0) / (dr * dr + di * di);
+    ((pr * dr + pi * di) * inv, (pi * dr - pr * di) * inv)
 }
 
 /// `sum |c_k| |z|^k` with `c_4 = 1`: the scale of the Horner rounding error of `P(z)`.
 #[inline(always)]
-fn horner_scale(c: &[f64; 4], modulus: f64) -> f64 {
+fn horner_scale<T: Real>(c: &[T; 4], modulus: T) -> T {
     let [c3, c2, c1, c0] = *c;
     (((modulus + c3.abs()) * modulus + c2.abs()) * modulus + c1.abs()) * modulus + c0.abs()
 }
 
-/// A polished root and whether its convergence test passed.
-#[derive(Clone, Copy)]
-struct Polished {
-    re: f64,
-    im: f64,
-    converged: bool,
+/// `|P(z)/P'(z)|^2 / |z|^2` where `ok`, infinite elsewhere: how good a Newton start `z` is.
+#[inline(always)]
+fn relative_step<T: Real>(c: &[T; 4], ok: T::Mask, re: T, im: T) -> T {
+    let (dr, di) = newton_step(c, re, im);
+    let r = (dr * dr + di * di) / (re * re + im * im);
+    T::select(ok & r.finite(), r, T::splat(f64::INFINITY))
 }
 
-/// `N` Newton steps from `(re, im)`; converged when the last two steps are below [`STEP_TOLERANCE`] of the
-/// root and the residual before the last step is within its rounding bound. Straight-line code.
+/// A polished root and whether its convergence test passed.
+#[derive(Clone, Copy)]
+struct Polished<T: Real> {
+    re: T,
+    im: T,
+    converged: T::Mask,
+}
+
+/// `N` Newton steps from `(re, im)`, straight-line. Converged when the last step is below
+/// [`STEP_TOLERANCE`] of the root and either contracted by [`CONTRACTION`] on the step before (quadratic
+/// convergence under way, so the error left is of the order of the step squared) or is at rounding level
+/// ([`NOISE_FLOOR`]); and the residual `|P|` at the result is within its rounding bound.
 #[inline(always)]
-fn polish<const N: usize>(c: &[f64; 4], mut re: f64, mut im: f64) -> Polished {
-    let mut last = f64::INFINITY;
-    let mut before_last = f64::INFINITY;
-    let mut residual = f64::INFINITY;
+fn polish<T: Real, const N: usize>(c: &[T; 4], mut re: T, mut im: T) -> Polished<T> {
+    let mut last = T::splat(f64::INFINITY);
+    let mut before_last = T::splat(f64::INFINITY);
     for _ in 0..N {
-        let (dr, di, pr, pi) = newton_step(c, re, im);
-        re -= dr;
-        im -= di;
+        let (dr, di) = newton_step(c, re, im);
+        re = re - dr;
+        im = im - di;
         before_last = last;
         last = dr * dr + di * di;
-        residual = pr * pr + pi * pi;
     }
     let m2 = re * re + im * im;
-    let tol2 = STEP_TOLERANCE * STEP_TOLERANCE * m2;
-    let bound = RESIDUAL_BOUND * f64::EPSILON * horner_scale(c, m2.sqrt());
+    let (pr, pi) = horner(c, re, im);
+    let bound = T::splat(RESIDUAL_BOUND * f64::EPSILON) * horner_scale(c, m2.sqrt());
+    let small = last.le(T::splat(STEP_TOLERANCE * STEP_TOLERANCE) * m2);
+    let contracted = last.le(T::splat(CONTRACTION * CONTRACTION) * before_last);
+    let noise = last.le(T::splat(NOISE_FLOOR * NOISE_FLOOR) * m2);
+    let residual = (pr * pr + pi * pi).le(bound * bound);
     Polished {
         re,
         im,
-        converged: last <= tol2 && before_last <= tol2 && residual <= bound * bound,
+        converged: small & (contracted | noise) & residual,
     }
 }
 
-/// The roots the structured kernel found, or the fallback reason (`reason != 0`).
+/// The roots the structured kernel found, or the fallback reason (`reason != 0`), for one airplane (`T =
+/// f64`) or several.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct KernelRoots {
+pub(crate) struct KernelRoots<T> {
     /// The phugoid root in the upper half-plane.
-    pub ph_re: f64,
-    pub ph_im: f64,
+    pub ph_re: T,
+    pub ph_im: T,
     /// Short period: the upper root of a complex pair (`sp_im > 0`), or the first real root (`sp_im = 0`).
-    pub sp_re: f64,
-    pub sp_im: f64,
+    pub sp_re: T,
+    pub sp_im: T,
     /// The second real short-period root when `sp_im == 0`.
-    pub sp_re2: f64,
-    /// 0, or a [`Fallback`] code.
-    pub reason: u8,
+    pub sp_re2: T,
+    /// 0, or a [`Fallback`] code, as a float.
+    pub reason: T,
 }
 
-/// The structured solve of one airplane, `x = Derivatives::to_array()`, in straight-line code (no early
-/// exit, selects instead of branches) so that a loop over it can be vectorized.
+/// The structured solve of one airplane.
+#[inline(always)]
+pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots<f64> {
+    kernel_lanes::<f64, POLISH_SP>(x)
+}
+
+/// The structured solve, `x = Derivatives::to_array()` (lane-wise), in straight-line code: no early exit,
+/// selects instead of branches.
 ///
 /// `POLISH_SP = false` skips the Newton polish of the short-period roots (the phugoid-only batch needs the
 /// short-period frequency only for the separation test, which the deflated quadratic gives well enough).
 #[inline(always)]
-pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots {
+pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> KernelRoots<T> {
     let [rx, rz, _rm, rg, rxa, rza, rma, rmq] = *x;
-    let c = quartic_of(x);
+    let c = quartic_lanes(x);
+    let zero = T::splat(0.0);
+    let half_ = T::splat(0.5);
 
-    // Starting point: Eq. (34) with the ratios of Eqs. (35)-(37).
+    // First candidate start: Eq. (34) with the ratios of Eqs. (35)-(37).
     let den = rma - rza * rmq;
     let stability = rma / den;
     let pitch_damping = rxa * rmq / den;
     let phase_divergence = rg * stability * (rza + rmq) / den;
-    let h = 0.5 * rz;
+    let h = half_ * rz;
     let xr = rx / rz + pitch_damping;
-    let under = -(4.0 * rg / rz) * stability - xr * xr;
-    let start_re = h * (xr - phase_divergence);
-    let start_im = h.abs() * under.max(0.0).sqrt();
-    let start_ok = under > 0.0 && start_re.is_finite() && start_im.is_finite() && start_im > 0.0;
-    // A harmless start where Eq. (34) does not apply, so that the straight-line code stays finite.
-    let (start_re, start_im) = if start_ok {
-        (start_re, start_im)
-    } else {
-        (0.0, 1.0)
-    };
+    let under = -(T::splat(4.0) * rg / rz) * stability - xr * xr;
+    let e_re = h * (xr - phase_divergence);
+    let e_im = h.abs() * under.max(zero).sqrt();
+    let eq34_ok = zero.lt(under) & e_re.finite() & e_im.finite() & zero.lt(e_im);
+    // Second candidate: the low-frequency quadratic of the quartic, c2 l^2 + c1 l + c0 = 0 (the two
+    // high-order terms dropped, an error of order (omega_ph / omega_sp)^2). Unlike Eq. (34) it keeps R_M.
+    let q_disc = T::splat(4.0) * c[1] * c[3] - c[2] * c[2];
+    let q_re = -half_ * c[2] / c[1];
+    let q_im = half_ * q_disc.max(zero).sqrt() / c[1].abs();
+    let quad_ok = zero.lt(q_disc) & q_re.finite() & q_im.finite() & zero.lt(q_im);
+    // Of the two, start from the one with the smaller relative Newton step.
+    let step34 = relative_step(&c, eq34_ok, e_re, e_im);
+    let step_q = relative_step(&c, quad_ok, q_re, q_im);
+    let start_ok = eq34_ok | quad_ok;
+    let use34 = step34.le(step_q);
+    // A harmless start where neither applies, so that the straight-line code stays finite.
+    let start_re = T::select(start_ok, T::select(use34, e_re, q_re), zero);
+    let start_im = T::select(start_ok, T::select(use34, e_im, q_im), T::splat(1.0));
 
-    let ph = polish::<PHUGOID_ITERATIONS>(&c, start_re, start_im);
+    let ph = polish::<T, PHUGOID_ITERATIONS>(&c, start_re, start_im);
     let ph_im = ph.im.abs();
-    let ph_oscillatory = ph_im > 1e-9 * ph.re.abs();
+    let ph_oscillatory = (T::splat(1e-9) * ph.re.abs()).lt(ph_im);
 
-    // Deflation: P = (lambda^2 + a lambda + b)(lambda^2 + b1 lambda + b0), phugoid factor first (the small
-    // roots deflated first is the stable order).
-    let a = -2.0 * ph.re;
+    // Deflation: P = (l^2 + a l + b)(l^2 + b1 l + b0), phugoid factor first (the small roots deflated first
+    // is the stable order).
+    let a = T::splat(-2.0) * ph.re;
     let b = ph.re * ph.re + ph_im * ph_im;
     let b1 = c[0] - a;
     let b0 = c[1] - b - a * b1;
-    let half = -0.5 * b1;
+    let half = -half_ * b1;
     let disc = half * half - b0;
-    let sp_complex = disc < 0.0;
+    let sp_complex = disc.lt(zero);
     let root = disc.abs().sqrt();
     // Real roots without cancellation: the larger in magnitude first, the other from the product.
-    let big = half + if half >= 0.0 { root } else { -root };
-    let small = if big != 0.0 { b0 / big } else { 0.0 };
-    let (s1_re, s1_im) = if sp_complex { (half, root) } else { (big, 0.0) };
-    let (s2_re, s2_im) = if sp_complex {
-        (half, -root)
-    } else {
-        (small, 0.0)
-    };
+    let big = half + T::select(zero.le(half), root, -root);
+    let small = T::select(big.ne(zero), b0 / big, zero);
+    let s1_re = T::select(sp_complex, half, big);
+    let s1_im = T::select(sp_complex, root, zero);
+    let s2_re = T::select(sp_complex, half, small);
+    let s2_im = T::select(sp_complex, -root, zero);
 
     let (sp, sp2) = if POLISH_SP {
         (
-            polish::<SHORT_PERIOD_ITERATIONS>(&c, s1_re, s1_im),
-            polish::<SHORT_PERIOD_ITERATIONS>(&c, s2_re, s2_im),
+            polish::<T, SHORT_PERIOD_ITERATIONS>(&c, s1_re, s1_im),
+            polish::<T, SHORT_PERIOD_ITERATIONS>(&c, s2_re, s2_im),
         )
     } else {
-        let keep = |re, im| Polished {
-            re,
-            im,
-            converged: true,
-        };
-        (keep(s1_re, s1_im), keep(s2_re, s2_im))
+        let yes = zero.le(zero);
+        (
+            Polished {
+                re: s1_re,
+                im: s1_im,
+                converged: yes,
+            },
+            Polished {
+                re: s2_re,
+                im: s2_im,
+                converged: yes,
+            },
+        )
     };
     // A complex pair stays a pair: only its upper root is used, and the second polish is ignored.
-    let sp_converged = sp.converged && (sp_complex || sp2.converged);
-    let sp_im = if sp_complex { sp.im.abs() } else { 0.0 };
-    let sp_re2 = if sp_complex { sp.re } else { sp2.re };
+    let sp_converged = sp.converged & (sp_complex | sp2.converged);
+    let sp_im = T::select(sp_complex, sp.im.abs(), zero);
+    let sp_re2 = T::select(sp_complex, sp.re, sp2.re);
     // Undamped frequencies squared: |l|^2 for a pair, |l1 l2| for real roots.
-    let omega_sp2 = if sp_complex {
-        sp.re * sp.re + sp_im * sp_im
-    } else {
-        (sp.re * sp2.re).abs()
-    };
-    let separated = b <= SEPARATION * SEPARATION * omega_sp2;
-    let finite = ph.re.is_finite()
-        && ph_im.is_finite()
-        && sp.re.is_finite()
-        && sp_im.is_finite()
-        && sp_re2.is_finite();
+    let omega_sp2 = T::select(
+        sp_complex,
+        sp.re * sp.re + sp_im * sp_im,
+        (sp.re * sp2.re).abs(),
+    );
+    let separated = b.le(T::splat(SEPARATION * SEPARATION) * omega_sp2);
+    let finite =
+        ph.re.finite() & ph_im.finite() & sp.re.finite() & sp_im.finite() & sp_re2.finite();
 
     // Lowest code wins: select in reverse order of priority.
-    let mut reason = 0u8;
-    reason = if separated {
-        reason
-    } else {
-        Fallback::RootsClose as u8
-    };
-    reason = if ph_oscillatory {
-        reason
-    } else {
-        Fallback::NotOscillatory as u8
-    };
-    reason = if ph.converged && sp_converged {
-        reason
-    } else {
-        Fallback::NoConvergence as u8
-    };
-    reason = if start_ok {
-        reason
-    } else {
-        Fallback::NoStartingPoint as u8
-    };
-    reason = if finite {
-        reason
-    } else {
-        Fallback::NonFinite as u8
-    };
+    let code = |f: Fallback| T::splat(f64::from(f.code()));
+    let mut reason = zero;
+    reason = T::select(separated, reason, code(Fallback::RootsClose));
+    reason = T::select(ph_oscillatory, reason, code(Fallback::NotOscillatory));
+    reason = T::select(
+        ph.converged & sp_converged,
+        reason,
+        code(Fallback::NoConvergence),
+    );
+    reason = T::select(start_ok, reason, code(Fallback::NoStartingPoint));
+    reason = T::select(finite, reason, code(Fallback::NonFinite));
     KernelRoots {
         ph_re: ph.re,
         ph_im,
@@ -342,16 +555,22 @@ pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots {
 }
 
 /// The unnormalized closed-form eigenvector `(v, alpha, q, xi, zeta, theta)` for `lambda` (module docs),
-/// and whether it is free of cancellation (its `(v, alpha, q)` part not below `1e-8` of the size of the
-/// terms that form it).
+/// interleaved `[re, im]`, and whether it is free of cancellation (its `(v, alpha, q)` part not below `1e-8`
+/// of the size of the terms that form it).
 #[inline(always)]
 pub(crate) fn raw_vector(x: &[f64; 8], lr: f64, li: f64) -> ([f64; 12], bool) {
+    raw_vector_lanes::<f64>(x, lr, li)
+}
+
+/// [`raw_vector`], lane-wise.
+#[inline(always)]
+pub(crate) fn raw_vector_lanes<T: Real>(x: &[T; 8], lr: T, li: T) -> ([T; 12], T::Mask) {
     let [_rx, rz, rm, _rg, _rxa, rza, rma, rmq] = *x;
     let s = rza + rmq;
     let p = rza * rmq - rma;
     // v = D(lambda) = lambda^2 - s lambda + p.
     let vr = lr * lr - li * li - s * lr + p;
-    let vi = 2.0 * lr * li - s * li;
+    let vi = T::splat(2.0) * lr * li - s * li;
     // alpha = R_z (lambda - R_M,q) + R_M; q = R_M (lambda - R_z,alpha) + R_z R_M,alpha.
     let ar = rz * (lr - rmq) + rm;
     let ai = rz * li;
@@ -359,8 +578,9 @@ pub(crate) fn raw_vector(x: &[f64; 8], lr: f64, li: f64) -> ([f64; 12], bool) {
     let qi = rm * li;
     // 1 / lambda.
     let m2 = lr * lr + li * li;
-    let (ir, ii) = (lr / m2, -li / m2);
-    let mul = |xr: f64, xi: f64| (xr * ir - xi * ii, xr * ii + xi * ir);
+    let inv = T::splat(1.0) / m2;
+    let (ir, ii) = (lr * inv, -li * inv);
+    let mul = |xr: T, xi: T| (xr * ir - xi * ii, xr * ii + xi * ir);
     let (xir, xii) = mul(vr, vi);
     let (thr, thi) = mul(qr, qi);
     let (zr, zi) = mul(ar - thr, ai - thi);
@@ -369,10 +589,10 @@ pub(crate) fn raw_vector(x: &[f64; 8], lr: f64, li: f64) -> ([f64; 12], bool) {
         + s.abs() * modulus
         + p.abs()
         + rz.abs() * (modulus + rmq.abs())
-        + rm.abs() * (1.0 + modulus + rza.abs())
+        + rm.abs() * (T::splat(1.0) + modulus + rza.abs())
         + (rz * rma).abs();
     let size = vr * vr + vi * vi + ar * ar + ai * ai + qr * qr + qi * qi;
-    let sound = size > 1e-16 * scale * scale;
+    let sound = (T::splat(1e-16) * scale * scale).lt(size);
     ([vr, vi, ar, ai, qr, qi, xir, xii, zr, zi, thr, thi], sound)
 }
 
@@ -399,7 +619,7 @@ pub fn eigenvector(d: &Derivatives, lambda: Complex64) -> Option<Eigenvector> {
 pub fn solve(d: &Derivatives) -> Result<ExactSolution, Fallback> {
     let x = d.to_array();
     let k = kernel::<true>(&x);
-    if let Some(reason) = Fallback::from_code(k.reason) {
+    if let Some(reason) = Fallback::from_code(k.reason as u8) {
         return Err(reason);
     }
     let ph = Complex64::new(k.ph_re, k.ph_im);

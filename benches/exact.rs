@@ -1,0 +1,156 @@
+//! Exact solvers side by side on the same generated airplanes (`phugoid_suite::generate`, seed 2026):
+//! nalgebra's `complex_eigenvalues` (values only, the baseline), the generic path (balanced Schur +
+//! SVD null vectors), faer's `eigen` (values + vectors), the structured solver per airplane, and the
+//! structure-of-arrays batch (single thread, and the default pool).
+//!
+//! `cargo bench --bench exact` (all groups), `cargo bench --bench exact -- batch_scaling` (one group).
+//! Throughput is reported per airplane; benches/README.md holds the figures.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::exact::{self, structured};
+use phugoid_core::system::system_matrix;
+use phugoid_core::{Complex64, Derivatives};
+use phugoid_suite::Columns;
+use std::hint::black_box;
+
+const SEED: u64 = 2026;
+
+fn airplanes(n: usize) -> Vec<Derivatives> {
+    phugoid_suite::derivatives(SEED, n)
+}
+
+/// Output buffers for `n` points (phugoid and short period, with vectors).
+struct Buffers {
+    re: Vec<f64>,
+    im: Vec<f64>,
+    status: Vec<u8>,
+    vector: Vec<Complex64>,
+}
+
+impl Buffers {
+    fn new(n: usize) -> Self {
+        Self {
+            re: vec![0.0; n],
+            im: vec![0.0; n],
+            status: vec![0; n],
+            vector: vec![Complex64::new(0.0, 0.0); 6 * n],
+        }
+    }
+
+    fn output(&mut self, with_vector: bool) -> ModeOutput<'_> {
+        ModeOutput {
+            re: &mut self.re,
+            im: &mut self.im,
+            status: &mut self.status,
+            vector: if with_vector {
+                Some(&mut self.vector)
+            } else {
+                None
+            },
+        }
+    }
+}
+
+fn solvers(c: &mut Criterion) {
+    const N: usize = 10_000;
+    let ds = airplanes(N);
+    let cols = Columns::new(&ds);
+    let mut g = c.benchmark_group("exact_1e4");
+    g.throughput(Throughput::Elements(N as u64));
+    g.sample_size(10);
+    g.bench_function("nalgebra_complex_eigenvalues", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for d in &ds {
+                let ev = system_matrix(black_box(d)).complex_eigenvalues();
+                acc += ev[0].re;
+            }
+            acc
+        })
+    });
+    g.bench_function("generic_solve", |b| {
+        b.iter(|| {
+            ds.iter()
+                .filter_map(|d| exact::solve_generic(black_box(d)).ok())
+                .count()
+        })
+    });
+    g.bench_function("faer_eigen", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for d in &ds {
+                let a = system_matrix(black_box(d));
+                let m = faer::Mat::<f64>::from_fn(6, 6, |i, j| a[(i, j)]);
+                if let Ok(e) = m.eigen() {
+                    acc += e.S()[0].re;
+                }
+            }
+            acc
+        })
+    });
+    g.bench_function("structured_solve", |b| {
+        b.iter(|| {
+            ds.iter()
+                .filter_map(|d| structured::solve(black_box(d)).ok())
+                .count()
+        })
+    });
+    g.bench_function("exact_solve_with_fallback", |b| {
+        b.iter(|| {
+            ds.iter()
+                .filter_map(|d| exact::solve(black_box(d)).ok())
+                .count()
+        })
+    });
+    let mut ph = Buffers::new(N);
+    let mut sp = Buffers::new(N);
+    let single = BatchOptions::single_thread();
+    g.bench_function("batch_phugoid_values_1thread", |b| {
+        b.iter(|| batch::exact_phugoid(&cols.view(), ph.output(false), &single))
+    });
+    g.bench_function("batch_phugoid_vectors_1thread", |b| {
+        b.iter(|| batch::exact_phugoid(&cols.view(), ph.output(true), &single))
+    });
+    g.bench_function("batch_both_modes_vectors_1thread", |b| {
+        b.iter(|| {
+            batch::exact_modes(
+                &cols.view(),
+                ph.output(true),
+                Some(sp.output(true)),
+                &single,
+            )
+        })
+    });
+    g.bench_function("batch_phugoid_vectors_pool", |b| {
+        b.iter(|| batch::exact_phugoid(&cols.view(), ph.output(true), &BatchOptions::default()))
+    });
+    g.finish();
+}
+
+fn batch_scaling(c: &mut Criterion) {
+    let mut g = c.benchmark_group("batch_scaling");
+    g.sample_size(10);
+    for n in [1_000usize, 100_000] {
+        let cols = Columns::new(&airplanes(n));
+        let mut ph = Buffers::new(n);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(
+            BenchmarkId::new("batch_phugoid_vectors_1thread", n),
+            &n,
+            |b, _| {
+                b.iter(|| {
+                    batch::exact_phugoid(
+                        &cols.view(),
+                        ph.output(true),
+                        &BatchOptions::single_thread(),
+                    )
+                })
+            },
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(benches, solvers, batch_scaling);
+criterion_main!(benches);

@@ -1,0 +1,191 @@
+//! One-off timings outside criterion, baseline and subject in the same process: the targets on
+//! 10^6 generated airplanes (`phugoid_suite::generate`, seed 2026) and the cost per point at 10^3, 10^5 and
+//! 10^7 points.
+//!
+//! `cargo bench --bench exact_scaling` (release profile). Prints a Markdown table; each figure is the best
+//! of `REPEATS` runs. 10^7 points are the 10^6 generated airplanes repeated ten times (generation would
+//! otherwise dominate the run), which changes nothing for a per-point cost.
+
+use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::exact;
+use phugoid_core::system::system_matrix;
+use phugoid_core::{Complex64, Derivatives};
+use phugoid_suite::{Columns, Family};
+use std::hint::black_box;
+use std::time::Instant;
+
+const SEED: u64 = 2026;
+const REPEATS: usize = 3;
+
+/// Best wall time of `REPEATS` runs of `f`, in ns per point.
+fn ns_per_point(n: usize, repeats: usize, mut f: impl FnMut()) -> f64 {
+    (0..repeats)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+        * 1e9
+        / n as f64
+}
+
+/// Output buffers, allocated once per table so that the timed runs do not measure page faults.
+struct Out {
+    re: Vec<f64>,
+    im: Vec<f64>,
+    status: Vec<u8>,
+    vector: Vec<Complex64>,
+}
+
+impl Out {
+    fn new(n: usize) -> Self {
+        Self {
+            re: vec![0.0; n],
+            im: vec![0.0; n],
+            status: vec![0u8; n],
+            vector: vec![Complex64::new(0.0, 0.0); 6 * n],
+        }
+    }
+}
+
+fn batch_run(
+    cols: &Columns,
+    out: &mut Out,
+    vectors: bool,
+    options: &BatchOptions,
+) -> batch::BatchStats {
+    let o = ModeOutput {
+        re: &mut out.re,
+        im: &mut out.im,
+        status: &mut out.status,
+        vector: vectors.then_some(&mut out.vector[..]),
+    };
+    let stats = batch::exact_phugoid(&cols.view(), o, options).unwrap_or_default();
+    black_box(&out.re);
+    stats
+}
+
+fn nalgebra_values(ds: &[Derivatives]) {
+    let mut acc = 0.0;
+    for d in ds {
+        acc += system_matrix(black_box(d)).complex_eigenvalues()[0].re;
+    }
+    black_box(acc);
+}
+
+fn table(
+    title: &str,
+    ds: &[Derivatives],
+    single: &BatchOptions,
+    pool: &BatchOptions,
+    threads: usize,
+) {
+    println!("## {title}: {} points, one process\n", ds.len());
+    let n = ds.len();
+    let cols = Columns::new(ds);
+    let t_nalgebra = ns_per_point(n, 1, || nalgebra_values(ds));
+    let t_generic = ns_per_point(n, 1, || {
+        black_box(
+            ds.iter()
+                .filter_map(|d| exact::solve_generic(d).ok())
+                .count(),
+        );
+    });
+    let t_solve = ns_per_point(n, 1, || {
+        black_box(ds.iter().filter_map(|d| exact::solve(d).ok()).count());
+    });
+    let mut out = Out::new(n);
+    batch_run(&cols, &mut out, true, single);
+    let t_values = ns_per_point(n, REPEATS, || {
+        batch_run(&cols, &mut out, false, single);
+    });
+    let t_vectors = ns_per_point(n, REPEATS, || {
+        batch_run(&cols, &mut out, true, single);
+    });
+    let t_pool = ns_per_point(n, REPEATS, || {
+        batch_run(&cols, &mut out, true, pool);
+    });
+    let stats = batch_run(&cols, &mut out, true, single);
+    println!("| solver | ns/point | vs nalgebra values | vs generic |");
+    println!("|---|---:|---:|---:|");
+    let row = |name: &str, t: f64| {
+        println!(
+            "| {name} | {t:.1} | {:.1}x | {:.1}x |",
+            t_nalgebra / t,
+            t_generic / t
+        )
+    };
+    row("nalgebra `complex_eigenvalues` (values only)", t_nalgebra);
+    row(
+        "generic `exact::solve_generic` (both modes, vectors)",
+        t_generic,
+    );
+    row("`exact::solve` per airplane (both modes, vectors)", t_solve);
+    row("batch phugoid, values, 1 thread", t_values);
+    row("batch phugoid + vector, 1 thread", t_vectors);
+    row(
+        &format!("batch phugoid + vector, {threads} threads"),
+        t_pool,
+    );
+    println!(
+        "\nfallback rate {:.4}% ({} of {}), reasons {:?}; statuses {:?}; pool/1-thread speed-up {:.2}x",
+        100.0 * stats.fallback_rate(),
+        stats.fallbacks,
+        stats.points,
+        stats.fallback_reasons,
+        stats.by_status,
+        t_vectors / t_pool
+    );
+}
+
+fn main() {
+    // Ignore criterion-style arguments (`--bench`) that cargo passes.
+    let single = BatchOptions::single_thread();
+    let pool = BatchOptions::default();
+    let threads = rayon::current_num_threads();
+
+    let n = 1_000_000;
+    let all = phugoid_suite::generate(SEED, n);
+    let ds: Vec<Derivatives> = all.iter().map(|g| g.derivatives).collect();
+    let conventional: Vec<Derivatives> = all
+        .iter()
+        .filter(|g| {
+            matches!(
+                g.family,
+                Family::GeneralAviation | Family::Transport | Family::Divergent
+            )
+        })
+        .map(|g| g.derivatives)
+        .collect();
+    table(
+        "10^6 generated airplanes (every family)",
+        &ds,
+        &single,
+        &pool,
+        threads,
+    );
+    table(
+        "the conventional families of the same 10^6 (general aviation, transport, divergent)",
+        &conventional,
+        &single,
+        &pool,
+        threads,
+    );
+    println!("\n## Cost per point against N (batch phugoid + vector, 1 thread)\n");
+    println!("| N | every family, ns/point | conventional families, ns/point |");
+    println!("|---:|---:|---:|");
+    let scaling = |set: &[Derivatives], n: usize| {
+        let points: Vec<Derivatives> = set.iter().copied().cycle().take(n).collect();
+        let c = Columns::new(&points);
+        let mut out_c = Out::new(n);
+        let repeats = if n <= 100_000 { 10 * REPEATS } else { 2 };
+        ns_per_point(n, repeats, || {
+            batch_run(&c, &mut out_c, true, &single);
+        })
+    };
+    for n in [1_000usize, 100_000, 10_000_000] {
+        let (a, b) = (scaling(&ds, n), scaling(&conventional, n));
+        println!("| {n} | {a:.1} | {b:.1} |");
+    }
+}
