@@ -134,27 +134,25 @@ fn trim_and_polar_recomputed_at_every_point() {
     let p = plane();
     let t = discussion().run().unwrap();
     assert!(t.failures.is_empty());
-    let v = col(&t, "airspeed");
-    for i in 0..t.len() {
+    for (i, &v) in col(&t, "airspeed").iter().enumerate() {
         assert!(rel(col(&t, "point_density")[i], RHO) < 1e-12);
-        assert!(rel(col(&t, "point_density")[i], 1.2250) < 5e-5, "the printed table value");
         assert!(
-            rel(col(&t, "point_cl")[i], p.cl(v[i])) < 1e-6,
-            "C_L at {}",
-            v[i]
+            rel(col(&t, "point_density")[i], 1.2250) < 5e-5,
+            "the printed table value"
         );
+        assert!(rel(col(&t, "point_cl")[i], p.cl(v)) < 1e-6, "C_L at {}", v);
         assert!(
-            rel(col(&t, "point_cd")[i], p.cd(v[i])) < 1e-6,
+            rel(col(&t, "point_cd")[i], p.cd(v)) < 1e-6,
             "C_D at {}: {} vs {}",
-            v[i],
+            v,
             col(&t, "point_cd")[i],
-            p.cd(v[i])
+            p.cd(v)
         );
-        let cd_a = 2.0 * p.cl_a * p.cl(v[i]) * p.induced();
+        let cd_a = 2.0 * p.cl_a * p.cl(v) * p.induced();
         assert!(
             rel(col(&t, "point_cd_alpha")[i], cd_a) < 1e-6,
             "Eq. 44 at {}",
-            v[i]
+            v
         );
     }
 }
@@ -232,10 +230,9 @@ fn drag_polar_split_equals_the_derivative_based_split() {
         panic!()
     };
     let t = discussion().run().unwrap();
-    let v = col(&t, "airspeed");
-    for i in 0..t.len() {
+    for (i, &v) in col(&t, "airspeed").iter().enumerate() {
         let condition = FlightCondition {
-            airspeed: MetersPerSecond(v[i]),
+            airspeed: MetersPerSecond(v),
             density: KilogramsPerCubicMeter(col(&t, "point_density")[i]),
             gravity: spec.gravity,
         };

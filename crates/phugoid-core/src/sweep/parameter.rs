@@ -498,6 +498,11 @@ fn levenshtein(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
+/// The thrust of a spec, created (zero, aligned) when the spec has none.
+fn thrust(spec: &mut DimensionalSpec) -> &mut Thrust {
+    spec.thrust.get_or_insert_with(Thrust::default)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -515,9 +520,4 @@ mod tests {
             assert_eq!(p.name().parse::<Parameter>(), Ok(p));
         }
     }
-}
-
-/// The thrust of a spec, created (zero, aligned) when the spec has none.
-fn thrust(spec: &mut DimensionalSpec) -> &mut Thrust {
-    spec.thrust.get_or_insert_with(Thrust::default)
 }
