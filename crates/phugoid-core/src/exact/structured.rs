@@ -46,7 +46,6 @@
 //! or anything is not finite. The phugoid is the pair with the lower undamped natural frequency, as in
 //! [`super::identify_modes`], so both paths identify the modes alike.
 
-
 // Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
 #![allow(clippy::needless_range_loop)]
 
@@ -645,4 +644,43 @@ pub fn solve(d: &Derivatives) -> Result<ExactSolution, Fallback> {
             eigenvector: Some(sp_vector),
         },
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cancelling_eigenvector_formula_is_detected() {
+        // With R_z = R_M = 0, alpha and q of the formula vanish, and at a root of
+        // D(lambda) = lambda^2 - s lambda + p so does v: the formula gives the zero vector.
+        let d = Derivatives {
+            rz: 0.0,
+            rm: 0.0,
+            ..Derivatives::PAPER
+        };
+        let s = d.rz_alpha + d.rm_q;
+        let p = d.rz_alpha * d.rm_q - d.rm_alpha;
+        let disc = s * s / 4.0 - p;
+        let root = if disc < 0.0 {
+            Complex64::new(s / 2.0, (-disc).sqrt())
+        } else {
+            Complex64::new(s / 2.0 + disc.sqrt(), 0.0)
+        };
+        let (_, sound) = raw_vector(&d.to_array(), root.re, root.im);
+        assert!(!sound);
+        assert_eq!(eigenvector(&d, root), None);
+        // Away from that root the same airplane gives a sound vector.
+        let (_, sound) = raw_vector(&d.to_array(), 0.01, 0.02);
+        assert!(sound);
+    }
+
+    #[test]
+    fn codes_round_trip() {
+        for f in Fallback::ALL {
+            assert_eq!(Fallback::from_code(f.code()), Some(f));
+        }
+        assert_eq!(Fallback::from_code(0), None);
+        assert_eq!(Fallback::from_code(7), None);
+    }
 }

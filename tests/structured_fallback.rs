@@ -1,0 +1,202 @@
+//! Each fallback reason of the structured solver forced by a constructed or generated case, and what the
+//! caller then gets: exactly the generic path's answer (single solve) or its values with the reason counted
+//! (batch).
+//!
+//! `Fallback::NotOscillatory` (Newton landing on a real root from a complex start) and
+//! `Fallback::DegenerateVector` are defensive: no generated airplane reaches them, because a phugoid near
+//! critical damping already stops Eq. (34) and the low-frequency quadratic from giving a complex start
+//! (`NoStartingPoint`), and the eigenvector formula only cancels when `R_z = R_M = 0`, where there is no
+//! start either. The cancellation detector itself is tested in `exact::structured`'s unit tests.
+
+use phugoid_core::batch::{self, status, BatchOptions, DerivativeColumns, ModeOutput};
+use phugoid_core::exact::{self, structured, Fallback, Path};
+use phugoid_core::{Complex64, Derivatives};
+
+fn d(a: [f64; 8]) -> Derivatives {
+    Derivatives::from_array(a)
+}
+
+/// Cases found among generated airplanes (inputs only; the expected outputs are the generic path's).
+fn cases() -> Vec<(Fallback, Derivatives, &'static str)> {
+    vec![
+        (
+            Fallback::NoStartingPoint,
+            d([
+                -0.0003360394574382518,
+                -0.0022102684616761743,
+                0.0,
+                0.0011051342308380872,
+                0.0006509410736958604,
+                -0.016266626660372877,
+                0.0001082398638874442,
+                -0.028259233445480123,
+            ]),
+            "statically unstable: Eq. (34) and the quadratic give real roots (the phugoid is two real roots)",
+        ),
+        (
+            Fallback::NoStartingPoint,
+            {
+                let mut p = Derivatives::PAPER;
+                p.rx = -0.0125;
+                p
+            },
+            "the paper's airplane with 17 times its speed damping: non-oscillatory phugoid",
+        ),
+        (
+            Fallback::NoConvergence,
+            d([
+                -0.0012990099717791854,
+                -0.011400220129500042,
+                -0.001794182847390944,
+                0.002257239585035709,
+                0.00017117919024207178,
+                -0.0652678003240034,
+                -0.001535331023897615,
+                -0.016262671938707902,
+            ]),
+            "oscillatory start, but the phugoid is two real roots (large R_M): Newton cannot settle",
+        ),
+        (
+            Fallback::RootsClose,
+            d([
+                -0.00010139529033903304,
+                -0.0014371671407115382,
+                0.0,
+                0.0007185835703557691,
+                0.00047020867178984745,
+                -0.0039015647058918516,
+                2.513813293696877e-5,
+                -0.00341174507164494,
+            ]),
+            "statically unstable: one short-period root near zero, frequencies within 0.3",
+        ),
+        (
+            Fallback::NonFinite,
+            {
+                let mut p = Derivatives::PAPER;
+                p.rz_alpha = 1e300;
+                p.rm_q = 1e300;
+                p
+            },
+            "finite derivatives whose products overflow",
+        ),
+        (
+            Fallback::NoStartingPoint,
+            {
+                let mut p = Derivatives::PAPER;
+                p.rz = 0.0;
+                p
+            },
+            "R_z = 0: Eq. (34) divides by it, and the quadratic has c0 = 0",
+        ),
+    ]
+}
+
+#[test]
+fn each_reason_is_reported_and_answered_by_the_generic_path() {
+    for (reason, d, why) in cases() {
+        assert_eq!(structured::solve(&d).err(), Some(reason), "{why}");
+        match (exact::solve_with_path(&d), exact::solve_generic(&d)) {
+            (Ok((s, path)), Ok(g)) => {
+                assert_eq!(path, Path::Fallback(reason), "{why}");
+                assert_eq!(s, g, "{why}: the fallback answer is the generic path's");
+            }
+            (Err(a), Err(b)) => assert_eq!(a, b, "{why}: same error as the generic path"),
+            (a, b) => panic!("{why}: {a:?} vs generic {b:?}"),
+        }
+    }
+}
+
+#[test]
+fn batch_counts_each_reason_and_returns_the_generic_values() {
+    let cases = cases();
+    let cols: [Vec<f64>; 8] =
+        std::array::from_fn(|j| cases.iter().map(|(_, d, _)| d.to_array()[j]).collect());
+    let n = cases.len();
+    let view = DerivativeColumns::new(std::array::from_fn(|j| &cols[j][..])).unwrap();
+    let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![9u8; n]);
+    let mut v = vec![Complex64::new(0.0, 0.0); 6 * n];
+    let out = ModeOutput {
+        re: &mut re,
+        im: &mut im,
+        status: &mut st,
+        vector: Some(&mut v),
+    };
+    let stats = batch::exact_phugoid(&view, out, &BatchOptions::single_thread()).unwrap();
+    let mut expected = [0usize; 6];
+    for (reason, _, _) in &cases {
+        expected[usize::from(reason.code() - 1)] += 1;
+    }
+    assert_eq!(stats.fallback_reasons, expected);
+    assert_eq!(stats.fallbacks, n);
+    for (i, (_, d, why)) in cases.iter().enumerate() {
+        match exact::solve_generic(d) {
+            Ok(g) => {
+                let l = g.phugoid.roots.dominant();
+                assert_eq!((re[i], im[i]), (l.re, l.im), "{why}");
+                let code = if g.phugoid.roots.is_oscillatory() {
+                    status::OSCILLATORY
+                } else {
+                    status::REAL
+                };
+                assert_eq!(st[i], code, "{why}");
+                let gv = g.phugoid.eigenvector.unwrap();
+                assert_eq!(&v[6 * i..6 * i + 6], gv.as_slice(), "{why}");
+            }
+            Err(_) => {
+                assert!(re[i].is_nan() && im[i].is_nan(), "{why}");
+                assert!(st[i] == status::INVALID_INPUT || st[i] == status::SOLVER_FAILED);
+            }
+        }
+    }
+}
+
+#[test]
+fn invalid_points_are_flagged_not_solved() {
+    let mut bad = Derivatives::PAPER;
+    bad.rg = 0.0;
+    let mut nan = Derivatives::PAPER;
+    nan.rm_alpha = f64::NAN;
+    let points = [Derivatives::PAPER, bad, nan];
+    let cols: [Vec<f64>; 8] =
+        std::array::from_fn(|j| points.iter().map(|d| d.to_array()[j]).collect());
+    let view = DerivativeColumns::new(std::array::from_fn(|j| &cols[j][..])).unwrap();
+    let (mut re, mut im, mut st) = (vec![0.0; 3], vec![0.0; 3], vec![9u8; 3]);
+    let out = ModeOutput {
+        re: &mut re,
+        im: &mut im,
+        status: &mut st,
+        vector: None,
+    };
+    let stats = batch::exact_phugoid(&view, out, &BatchOptions::default()).unwrap();
+    assert_eq!(
+        st,
+        [
+            status::OSCILLATORY,
+            status::INVALID_INPUT,
+            status::INVALID_INPUT
+        ]
+    );
+    assert!(re[1].is_nan() && im[2].is_nan());
+    assert_eq!(stats.by_status[usize::from(status::INVALID_INPUT)], 2);
+    // Invalid input is not a fallback of the structured solver.
+    assert_eq!(stats.fallbacks, 0);
+}
+
+#[test]
+fn mismatched_lengths_are_an_error_naming_the_slice() {
+    let a = [1.0, 2.0];
+    let b = [1.0];
+    let e = DerivativeColumns::new([&a, &a, &a, &a, &a, &b, &a, &a]).unwrap_err();
+    assert!(e.field.contains("rz_alpha"), "{e}");
+    let cols = DerivativeColumns::new([&a; 8]).unwrap();
+    let (mut re, mut im, mut st) = (vec![0.0; 2], vec![0.0; 1], vec![0u8; 2]);
+    let out = ModeOutput {
+        re: &mut re,
+        im: &mut im,
+        status: &mut st,
+        vector: None,
+    };
+    let e = batch::exact_phugoid(&cols, out, &BatchOptions::default()).unwrap_err();
+    assert!(e.field.contains("phugoid.im"), "{e}");
+}

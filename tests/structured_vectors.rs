@@ -1,0 +1,178 @@
+//! The structured solver's closed-form pieces checked independently: the quartic's coefficients against
+//! `det(lambda I - B)` of the 4x4 block (nalgebra LU) and against the block's eigenvalues; eigenvector
+//! residuals `|A v - lambda v| < 1e-12 |A| |v|` on the full 6x6; and the batch entry point giving the same
+//! numbers as the single solve, whatever the thread count and chunk size.
+
+use nalgebra::Matrix4;
+use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::exact::structured;
+use phugoid_core::system::{relative_residual, system_matrix};
+use phugoid_core::{Complex64, Derivatives};
+use phugoid_suite::Columns;
+
+/// The 4x4 block of Eq. (1) in `(v, alpha, q, theta)`, written out from the equation.
+fn block(d: &Derivatives) -> Matrix4<f64> {
+    #[rustfmt::skip]
+    let b = Matrix4::new(
+        d.rx, d.rx_alpha, 0.0, -d.rg,
+        d.rz, d.rz_alpha, 1.0, 0.0,
+        d.rm, d.rm_alpha, d.rm_q, 0.0,
+        0.0, 0.0, 1.0, 0.0,
+    );
+    b
+}
+
+#[test]
+fn quartic_is_the_characteristic_polynomial_of_the_block() {
+    for d in phugoid_suite::derivatives(11, 300) {
+        let [c3, c2, c1, c0] = structured::quartic(&d);
+        let b = block(&d).map(|x| Complex64::new(x, 0.0));
+        // At a few points of the scale of the roots and beyond, det(lambda I - B) by LU.
+        for lambda in [
+            Complex64::new(0.003, 0.004),
+            Complex64::new(-0.02, 0.05),
+            Complex64::new(0.1, -0.3),
+            Complex64::new(1.5, 0.7),
+        ] {
+            let det = (Matrix4::<Complex64>::identity() * lambda - b).determinant();
+            let p = (((lambda + c3) * lambda + c2) * lambda + c1) * lambda + c0;
+            let scale = lambda.norm().powi(4)
+                + c3.abs() * lambda.norm().powi(3)
+                + c2.abs() * lambda.norm().powi(2)
+                + c1.abs() * lambda.norm()
+                + c0.abs();
+            assert!(
+                (p - det).norm() < 1e-12 * scale,
+                "{d:?} at {lambda}: P = {p}, det = {det}"
+            );
+        }
+    }
+}
+
+#[test]
+fn structured_roots_are_the_block_eigenvalues() {
+    let mut compared = 0;
+    for d in phugoid_suite::derivatives(12, 2000) {
+        let Ok(s) = structured::solve(&d) else {
+            continue;
+        };
+        compared += 1;
+        let ev = block(&d).complex_eigenvalues();
+        for z in s
+            .phugoid
+            .roots
+            .both()
+            .into_iter()
+            .chain(s.short_period.roots.both())
+        {
+            let nearest = ev
+                .iter()
+                .map(|e| (z - e).norm())
+                .fold(f64::INFINITY, f64::min);
+            // nalgebra's 4x4 Schur is accurate to its backward error, eps |B| scale.
+            assert!(nearest < 1e-9 * z.norm(), "{d:?}: {z} not among {ev:?}");
+        }
+    }
+    assert!(compared > 1500);
+}
+
+#[test]
+fn eigenvector_residuals_are_at_rounding_level() {
+    let mut worst = 0.0f64;
+    for d in phugoid_suite::derivatives(13, 20_000) {
+        let Ok(s) = structured::solve(&d) else {
+            continue;
+        };
+        let a = system_matrix(&d);
+        for mode in [s.phugoid, s.short_period] {
+            let v = mode
+                .eigenvector
+                .expect("structured solutions carry vectors");
+            let r = relative_residual(&a, mode.roots.dominant(), &v);
+            worst = worst.max(r);
+            assert!(r < 1e-12, "{d:?}: residual {r:e} for {:?}", mode.roots);
+            // The paper's normalization: unit 2-norm, zeta real and positive.
+            assert!((v.norm() - 1.0).abs() < 1e-14);
+            assert!(v[4].im == 0.0 && v[4].re > 0.0);
+        }
+    }
+    eprintln!("worst relative residual {worst:e}");
+}
+
+struct Out {
+    re: Vec<f64>,
+    im: Vec<f64>,
+    status: Vec<u8>,
+    vector: Vec<Complex64>,
+}
+
+impl Out {
+    fn new(n: usize) -> Self {
+        Self {
+            re: vec![0.0; n],
+            im: vec![0.0; n],
+            status: vec![0; n],
+            vector: vec![Complex64::new(0.0, 0.0); 6 * n],
+        }
+    }
+    fn view(&mut self) -> ModeOutput<'_> {
+        ModeOutput {
+            re: &mut self.re,
+            im: &mut self.im,
+            status: &mut self.status,
+            vector: Some(&mut self.vector),
+        }
+    }
+}
+
+#[test]
+fn batch_matches_the_single_solve_for_any_threads_and_chunks() {
+    let ds = phugoid_suite::derivatives(14, 5_003);
+    let cols = Columns::new(&ds);
+    let n = ds.len();
+    let run = |options: BatchOptions| {
+        let (mut ph, mut sp) = (Out::new(n), Out::new(n));
+        let stats = batch::exact_modes(&cols.view(), ph.view(), Some(sp.view()), &options).unwrap();
+        (ph.re, ph.im, ph.status, ph.vector, sp.re, sp.im, stats)
+    };
+    let reference = run(BatchOptions::single_thread());
+    for options in [
+        BatchOptions {
+            threads: Some(2),
+            chunk_size: 7,
+        },
+        BatchOptions {
+            threads: None,
+            chunk_size: 1000,
+        },
+        BatchOptions {
+            threads: Some(3),
+            chunk_size: 1,
+        },
+    ] {
+        let other = run(options);
+        // Bit for bit (NaN-free here: every point is valid).
+        assert_eq!(reference.0, other.0, "{options:?}");
+        assert_eq!(reference.1, other.1, "{options:?}");
+        assert_eq!(reference.2, other.2, "{options:?}");
+        assert_eq!(reference.3, other.3, "{options:?}");
+        assert_eq!(reference.4, other.4, "{options:?}");
+        assert_eq!(reference.6, other.6, "{options:?}");
+    }
+    // And the same as the single-airplane entry point.
+    for (i, d) in ds.iter().enumerate() {
+        let s = phugoid_core::exact::solve(d).unwrap();
+        let (p, q) = (s.phugoid.roots.dominant(), s.short_period.roots.dominant());
+        assert_eq!((reference.0[i], reference.1[i]), (p.re, p.im), "{d:?}");
+        assert_eq!((reference.4[i], reference.5[i]), (q.re, q.im), "{d:?}");
+        let v = s.phugoid.eigenvector.unwrap();
+        for k in 0..6 {
+            let b = reference.3[6 * i + k];
+            assert!(
+                (b - v[k]).norm() < 1e-15,
+                "{d:?}: component {k}: {b} vs {}",
+                v[k]
+            );
+        }
+    }
+}
