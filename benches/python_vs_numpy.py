@@ -15,6 +15,11 @@ Against ``phugoid.exact`` (eigenvalue + eigenvector of the phugoid), ``phugoid.e
 best of a few repeats (wall clock, ``time.perf_counter``); ratios are numpy time / phugoid time, and the
 thread scaling is time(threads=1) / time(threads=2). A correctness check (relative difference of the
 phugoid eigenvalue against numpy's) is printed with the figures.
+
+Wall-clock figures need an otherwise idle machine. CPU time (``time.process_time``, all threads of the
+process) is printed beside them: on a loaded machine the CPU-time ratios still compare the work done, and
+CPU(threads=1) / CPU(threads=2) near 1 means the second thread adds no overhead (wall time would halve on two
+free cores).
 """
 
 from __future__ import annotations
@@ -56,25 +61,27 @@ def matrices(d: dict[str, np.ndarray], s: slice) -> np.ndarray:
     return a
 
 
-def numpy_eig(d: dict[str, np.ndarray], vectors: bool) -> tuple[float, np.ndarray]:
-    """Seconds spent in numpy.linalg.eig / eigvals (batches of BATCH), and the phugoid root per point."""
+def numpy_eig(d: dict[str, np.ndarray], vectors: bool) -> tuple[tuple[float, float], np.ndarray]:
+    """(wall, CPU) seconds spent in numpy.linalg.eig / eigvals (batches of BATCH), and the phugoid root."""
     n = len(d["rx"])
     spent = 0.0
+    cpu = 0.0
     phugoid_root = np.empty(n, dtype=np.complex128)
     for start in range(0, n, BATCH):
         s = slice(start, min(n, start + BATCH))
         a = matrices(d, s)
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         if vectors:
             w, _ = np.linalg.eig(a)
         else:
             w = np.linalg.eigvals(a)
         spent += time.perf_counter() - t
+        cpu += time.process_time() - c
         # Not timed: the phugoid is the upper root of smaller magnitude among the four dynamic roots.
         w = np.take_along_axis(w, np.argsort(np.abs(w), axis=1), axis=1)[:, 2:]
         up = np.where(w.imag > 0, w, np.inf)
         phugoid_root[s] = np.take_along_axis(up, np.argmin(np.abs(up), axis=1)[:, None], axis=1)[:, 0]
-    return spent, phugoid_root
+    return (spent, cpu), phugoid_root
 
 
 def numpy_eq34(d: dict[str, np.ndarray]) -> np.ndarray:
@@ -90,13 +97,15 @@ def numpy_eq34(d: dict[str, np.ndarray]) -> np.ndarray:
         return np.where(disc > 0, half * (x - rp) + 1j * np.abs(half) * np.sqrt(disc), np.nan)
 
 
-def best(f, repeats: int) -> tuple[float, object]:
-    out, t_best = None, float("inf")
+def best(f, repeats: int) -> tuple[tuple[float, float], object]:
+    """((best wall, best CPU) seconds, result) over ``repeats`` calls."""
+    out, t_best, c_best = None, float("inf"), float("inf")
     for _ in range(repeats):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         out = f()
         t_best = min(t_best, time.perf_counter() - t)
-    return t_best, out
+        c_best = min(c_best, time.process_time() - c)
+    return (t_best, c_best), out
 
 
 def main() -> None:
@@ -112,8 +121,10 @@ def main() -> None:
         d = airplanes(n)
         print(f"\n## N = {n:.0e} points (best of {reps})")
         runs = [numpy_eig(d, True) for _ in range(reps)]
-        t_eig, np_root = min(r[0] for r in runs), runs[0][1]
-        t_vals = min(numpy_eig(d, False)[0] for _ in range(reps))
+        t_eig = (min(r[0][0] for r in runs), min(r[0][1] for r in runs))
+        np_root = runs[0][1]
+        vals = [numpy_eig(d, False)[0] for _ in range(reps)]
+        t_vals = (min(v[0] for v in vals), min(v[1] for v in vals))
         t_np34, np34 = best(lambda: numpy_eq34(d), reps)
         rows = []
         for threads in (1, 2):
@@ -123,16 +134,24 @@ def main() -> None:
             rows.append((threads, t_ex, t_exv, t_ph))
         err_exact = np.nanmax(np.abs(ev - np_root) / np.abs(np_root))
         err_34 = np.nanmax(np.abs(ph - np34) / np.abs(np34))
-        ns = lambda t: f"{t / n * 1e9:8.1f} ns/pt"  # noqa: E731
-        print(f"numpy.linalg.eig (vectors)      {ns(t_eig)}")
-        print(f"numpy.linalg.eigvals            {ns(t_vals)}")
-        print(f"numpy Eq. (34) expressions      {ns(t_np34)}")
+        def ns(t: tuple[float, float]) -> str:
+            return f"{t[0] / n * 1e9:8.1f} ns/pt wall {t[1] / n * 1e9:8.1f} ns/pt CPU"
+
+        def ratio(base: tuple[float, float], t: tuple[float, float]) -> str:
+            return f"x{base[0] / t[0]:7.2f} wall x{base[1] / t[1]:7.2f} CPU"
+
+        print(f"numpy.linalg.eig (vectors)       {ns(t_eig)}")
+        print(f"numpy.linalg.eigvals             {ns(t_vals)}")
+        print(f"numpy Eq. (34) expressions       {ns(t_np34)}")
         for threads, t_ex, t_exv, t_ph in rows:
-            print(f"phugoid.exact threads={threads}         {ns(t_ex)}   x{t_eig / t_ex:7.1f} vs eig")
-            print(f"phugoid.eigenvalues exact t={threads}   {ns(t_exv)}   x{t_vals / t_exv:7.1f} vs eigvals")
-            print(f"phugoid.eigenvalues phillips t={threads} {ns(t_ph)}   x{t_np34 / t_ph:7.2f} vs numpy Eq. (34)")
+            print(f"phugoid.exact t={threads}                {ns(t_ex)}  {ratio(t_eig, t_ex)} vs eig")
+            print(f"phugoid.eigenvalues exact t={threads}    {ns(t_exv)}  {ratio(t_vals, t_exv)} vs eigvals")
+            print(f"phugoid.eigenvalues phillips t={threads} {ns(t_ph)}  {ratio(t_np34, t_ph)} vs numpy Eq. (34)")
         (_, e1, v1, p1), (_, e2, v2, p2) = rows
-        print(f"thread scaling (t1/t2): exact {e1 / e2:.2f}, exact values {v1 / v2:.2f}, phillips {p1 / p2:.2f}")
+        print(
+            f"thread scaling, wall t1/t2: exact {e1[0] / e2[0]:.2f}, exact values {v1[0] / v2[0]:.2f}, "
+            f"phillips {p1[0] / p2[0]:.2f};  CPU t1/t2: {e1[1] / e2[1]:.2f}, {v1[1] / v2[1]:.2f}, {p1[1] / p2[1]:.2f}"
+        )
         print(f"check: max rel. diff. vs numpy: exact {err_exact:.1e}, Eq. (34) {err_34:.1e}")
 
 
