@@ -63,6 +63,8 @@ pub mod figures;
 pub mod grid;
 pub mod parameter;
 pub mod table;
+#[cfg(test)]
+mod tests;
 pub mod track;
 
 pub use figures::{default_sweep, discussion, figure, FIGURES};

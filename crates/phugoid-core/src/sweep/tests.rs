@@ -1,0 +1,63 @@
+//! Thread-count determinism of the evaluation (here because rayon is a dependency of this crate).
+
+use super::{Axis, Parameter, SweepSpec};
+use crate::case::DragPolar;
+use crate::spec::{Air, CaseSpec, DimensionalSpec, LiftDrag};
+use crate::units::Meters;
+use crate::Case;
+
+fn pool(threads: usize) -> rayon::ThreadPool {
+    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+        Ok(pool) => pool,
+        Err(e) => panic!("thread pool: {e}"),
+    }
+}
+
+#[test]
+fn bit_identical_for_one_and_two_threads() {
+    let mut spec = DimensionalSpec::from_case(&Case::mechanics_of_flight());
+    spec.lift_drag = LiftDrag::Polar {
+        polar: DragPolar {
+            cd0: 0.02,
+            oswald: 0.85,
+            aspect_ratio: 6.0,
+        },
+        cl: None,
+    };
+    spec.air = Air::Altitude(Meters(1000.0));
+    let a = Axis::linear(Parameter::Airspeed, 30.0, 90.0, 40).unwrap();
+    let b = Axis::log(Parameter::Iyy, 1000.0, 100_000.0, 50).unwrap();
+    let sweep = SweepSpec::new(CaseSpec::Dimensional(spec), vec![a, b])
+        .build()
+        .unwrap();
+    let one = pool(1).install(|| sweep.evaluate().unwrap());
+    let two = pool(2).install(|| sweep.evaluate().unwrap());
+    // More threads than blocks and an odd count, too.
+    let three = pool(3).install(|| sweep.evaluate().unwrap());
+    assert_eq!(one.len(), 2000);
+    for other in [&two, &three] {
+        for (x, y) in one.columns.iter().zip(&other.columns) {
+            assert_eq!(x.name, y.name);
+            assert!(
+                x.values
+                    .iter()
+                    .zip(&y.values)
+                    .all(|(p, q)| p.to_bits() == q.to_bits()),
+                "column {} differs",
+                x.name
+            );
+        }
+        assert_eq!(one.statuses, other.statuses);
+        assert_eq!(one.failures, other.failures);
+    }
+    // The crossings (parallel evaluation of each method, then bisection) too.
+    let line = SweepSpec::new(
+        CaseSpec::Dimensional(spec),
+        vec![Axis::linear(Parameter::Airspeed, 25.0, 120.0, 96).unwrap()],
+    )
+    .build()
+    .unwrap();
+    let c1 = pool(1).install(|| line.crossings(super::Event::Divergence).unwrap());
+    let c2 = pool(2).install(|| line.crossings(super::Event::Divergence).unwrap());
+    assert_eq!(c1, c2);
+}
