@@ -331,6 +331,9 @@ pub fn read_table(bytes: &[u8], file: &str) -> Result<Table, UserError> {
     })
 }
 
+/// Bad rows reported one by one with `--skip-bad`; the rest are counted.
+const MAX_WARNINGS: usize = 20;
+
 /// Run `phugoid batch`.
 pub fn run(args: Args) -> Result<(), UserError> {
     let file = args.table.display().to_string();
@@ -379,10 +382,18 @@ pub fn run(args: Args) -> Result<(), UserError> {
                 first.line, first.message
             )));
         }
-        for b in &bad {
+        // A table of a million bad rows should not print a million lines.
+        for b in bad.iter().take(MAX_WARNINGS) {
             eprintln!(
                 "warning: {file}: line {}: {} (row skipped)",
                 b.line, b.message
+            );
+        }
+        if bad.len() > MAX_WARNINGS {
+            eprintln!(
+                "warning: {file}: {} more bad rows skipped ({} in all)",
+                bad.len() - MAX_WARNINGS,
+                bad.len()
             );
         }
     }
