@@ -174,9 +174,21 @@ pub fn six_eigenvalues(d: &Derivatives) -> Result<[Complex64; 6], Error> {
     if !(d.to_array().iter().all(|x| x.is_finite()) && d.rg > 0.0) {
         d.validate()?;
     }
-    let ev = match exact::structured::solve(d) {
-        Ok(solution) => solution.eigenvalues,
-        Err(_) => exact::eigenvalues(d)?,
+    // The structured kernel's roots only (no eigenvectors: a sweep reports none for the exact solution);
+    // a nonzero reason is any case it does not cover (close modes, real phugoid, no convergence, ...).
+    let k = exact::structured::kernel::<true>(&d.to_array());
+    let ev = if k.reason == 0.0 {
+        let zero = Complex64::new(0.0, 0.0);
+        let ph = Complex64::new(k.ph_re, k.ph_im);
+        let (s1, s2) = if k.sp_im > 0.0 {
+            let sp = Complex64::new(k.sp_re, k.sp_im);
+            (sp, sp.conj())
+        } else {
+            (Complex64::new(k.sp_re, 0.0), Complex64::new(k.sp_re2, 0.0))
+        };
+        [zero, zero, ph, ph.conj(), s1, s2]
+    } else {
+        exact::eigenvalues(d)?
     };
     if ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
         Ok(ev)
