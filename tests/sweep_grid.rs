@@ -398,3 +398,49 @@ fn table_limit_and_chunks_match_the_whole() {
 
 // Thread-count determinism is tested next to the evaluation (crates/phugoid-core/src/sweep/tests.rs),
 // where rayon is a dependency.
+
+#[test]
+fn thrust_parameters_enter_eq_4() {
+    // A case without thrust gets an aligned, speed-independent thrust when one of its fields is swept.
+    let f = Axis::linear(Parameter::Thrust, 1000.0, 2000.0, 2).unwrap();
+    let z = Axis::linear(Parameter::ThrustZOffset, -0.5, 0.5, 2).unwrap();
+    let sweep = SweepSpec::new(dimensional(), vec![f, z]).build().unwrap();
+    let m = sweep.model_with(&[2000.0, 0.5]).unwrap();
+    // Eq. (4): R_M = 2 k_M (-F_T / (rho V0^2 A_w / 2)) z_T / cbar with k_M = rho A_w cbar^3 / (8 I_yy).
+    let case = Case::mechanics_of_flight();
+    let (rho, s, c) = (
+        case.condition.density.0,
+        case.airplane.wing_area.0,
+        case.airplane.chord.0,
+    );
+    let v = case.condition.airspeed.0;
+    let km = rho * s * c.powi(3) / (8.0 * case.airplane.iyy.0);
+    let rm = 2.0 * km * (-2000.0 / (0.5 * rho * v * v * s)) * 0.5 / c;
+    assert!(
+        (m.derivatives.rm - rm).abs() < 1e-15,
+        "{} vs {rm}",
+        m.derivatives.rm
+    );
+    // The other derivatives are those without thrust (aligned, no dF/dV).
+    let base = case.model().unwrap().derivatives;
+    assert_eq!(m.derivatives.rx, base.rx);
+    assert_eq!(m.derivatives.rz, base.rz);
+}
+
+#[test]
+fn trimmed_header_says_what_is_recomputed() {
+    let axis = Axis::linear(Parameter::Airspeed, 30.0, 90.0, 7).unwrap();
+    let sweep = SweepSpec::new(trimmed(), vec![axis]).build().unwrap();
+    let header = sweep.header().join("\n");
+    assert!(header.contains("re-trimmed"), "{header}");
+    assert!(header.contains("Eq. (44)"), "{header}");
+    // And it is so: C_L = W / (q A_w) at each point.
+    let table = sweep.evaluate().unwrap();
+    let case = Case::mechanics_of_flight();
+    let w = case.airplane.mass.0 * case.condition.gravity.0;
+    for (i, v) in table.values("airspeed").unwrap().iter().enumerate() {
+        let rho = table.values("point_density").unwrap()[i];
+        let cl = w / (0.5 * rho * v * v * case.airplane.wing_area.0);
+        assert!((table.values("point_cl").unwrap()[i] - cl).abs() < 1e-12 * cl);
+    }
+}
