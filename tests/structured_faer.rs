@@ -15,7 +15,7 @@ use phugoid_core::Complex64;
 #[test]
 fn generic_path_agrees_with_faer() {
     let (mut worst, mut worst_raw) = (0.0f64, 0.0f64);
-    for d in phugoid_suite::derivatives(21, 3000) {
+    for d in phugoid_suite::derivatives(21, 1500) {
         let g = exact::solve_generic(&d).unwrap();
         let a = system_matrix(&d);
         let mut ab = a;

@@ -2,6 +2,10 @@
 //! caller then gets: exactly the generic path's answer (single solve) or its values with the reason counted
 //! (batch).
 //!
+//! A non-oscillatory phugoid well apart from the short period is no fallback: the real branch solves it
+//! (`real_phugoid_is_solved_on_the_structured_path`). The reason reported for a point neither branch
+//! covers is the complex branch's.
+//!
 //! `Fallback::NotOscillatory` (Newton landing on a real root from a complex start) and
 //! `Fallback::DegenerateVector` are defensive: no generated airplane reaches them, because a phugoid near
 //! critical damping already stops Eq. (34) and the low-frequency quadratic from giving a complex start
@@ -10,7 +14,8 @@
 
 use phugoid_core::batch::{self, status, BatchOptions, DerivativeColumns, ModeOutput};
 use phugoid_core::exact::{self, structured, Fallback, Path};
-use phugoid_core::{Complex64, Derivatives};
+use phugoid_core::system::{relative_residual, system_matrix};
+use phugoid_core::{Complex64, Derivatives, Roots};
 
 fn d(a: [f64; 8]) -> Derivatives {
     Derivatives::from_array(a)
@@ -22,39 +27,32 @@ fn cases() -> Vec<(Fallback, Derivatives, &'static str)> {
         (
             Fallback::NoStartingPoint,
             d([
-                -0.0003360394574382518,
-                -0.0022102684616761743,
-                0.0,
-                0.0011051342308380872,
-                0.0006509410736958604,
-                -0.016266626660372877,
-                0.0001082398638874442,
-                -0.028259233445480123,
+                -0.0013508151877144664,
+                -0.010007676485737861,
+                5.480298247400379e-5,
+                0.004995476213442876,
+                0.0023518329787548774,
+                -0.02413097060045104,
+                0.0002047198647016225,
+                -0.03981780927183769,
             ]),
-            "statically unstable: Eq. (34) and the quadratic give real roots (the phugoid is two real roots)",
-        ),
-        (
-            Fallback::NoStartingPoint,
-            {
-                let mut p = Derivatives::PAPER;
-                p.rx = -0.0125;
-                p
-            },
-            "the paper's airplane with 17 times its speed damping: non-oscillatory phugoid",
+            "statically unstable, four real roots: no complex start, and the real phugoid pair is not \
+             separated from the real short-period roots by the factor 0.3",
         ),
         (
             Fallback::NoConvergence,
             d([
-                -0.0012990099717791854,
-                -0.011400220129500042,
-                -0.001794182847390944,
-                0.002257239585035709,
-                0.00017117919024207178,
-                -0.0652678003240034,
-                -0.001535331023897615,
-                -0.016262671938707902,
+                -0.0006169095111276569,
+                -0.010962491790705782,
+                -0.001492315422235237,
+                0.0010785499158452849,
+                0.00039198262729093293,
+                -0.08807532644536478,
+                -0.0008107602842475602,
+                -0.012198402150833555,
             ]),
-            "oscillatory start, but the phugoid is two real roots (large R_M): Newton cannot settle",
+            "oscillatory start, but four real roots (large R_M): Newton cannot settle, and the real \
+             phugoid pair is not separated from the short period",
         ),
         (
             Fallback::RootsClose,
@@ -90,6 +88,28 @@ fn cases() -> Vec<(Fallback, Derivatives, &'static str)> {
             "R_z = 0: Eq. (34) divides by it, and the quadratic has c0 = 0",
         ),
     ]
+}
+
+#[test]
+fn real_phugoid_is_solved_on_the_structured_path() {
+    // The paper's airplane with 17 times its speed damping: the phugoid is two real roots.
+    let mut p = Derivatives::PAPER;
+    p.rx = -0.0125;
+    let (s, path) = exact::solve_with_path(&p).unwrap();
+    assert_eq!(path, Path::Structured);
+    let g = exact::solve_generic(&p).unwrap();
+    let (Roots::Real(a), Roots::Real(b)) = (s.phugoid.roots, g.phugoid.roots) else {
+        panic!(
+            "expected real phugoid roots: {:?} {:?}",
+            s.phugoid.roots, g.phugoid.roots
+        );
+    };
+    for k in 0..2 {
+        assert!((a[k] - b[k]).abs() < 1e-12 * b[k].abs(), "{a:?} vs {b:?}");
+    }
+    let v = s.phugoid.eigenvector.unwrap();
+    let r = relative_residual(&system_matrix(&p), s.phugoid.roots.dominant(), &v);
+    assert!(r < 1e-12, "residual {r:e}");
 }
 
 #[test]

@@ -24,7 +24,6 @@
 //! prints them (unit 2-norm, Δζ real and positive), six complex values per point in the order
 //! `(v, alpha, q, xi, zeta, theta)`, point after point.
 
-
 // Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
 #![allow(clippy::needless_range_loop)]
 
@@ -482,6 +481,11 @@ fn structured_passes_inline(
     let mut write = |i: usize, k: KernelRoots<f64>| {
         ph.re[i] = k.ph_re;
         ph.im[i] = k.ph_im;
+        ph.status[i] = if k.ph_im == 0.0 {
+            status::REAL
+        } else {
+            status::OSCILLATORY
+        };
         reason[i] = k.reason as u8;
         if let Some(sp) = sp.as_deref_mut() {
             let real = k.sp_im == 0.0;
@@ -508,6 +512,7 @@ fn structured_passes_inline(
                 KernelRoots {
                     ph_re: k.ph_re.0[l],
                     ph_im: k.ph_im.0[l],
+                    ph_re2: k.ph_re2.0[l],
                     sp_re: k.sp_re.0[l],
                     sp_im: k.sp_im.0[l],
                     sp_re2: k.sp_re2.0[l],
@@ -524,7 +529,6 @@ fn structured_passes_inline(
         };
         write(i, k);
     }
-    ph.status.fill(status::OSCILLATORY);
     // Pass 2: closed-form eigenvectors.
     if let Some(v) = ph.vector.as_deref_mut() {
         vectors(cols, ph.re, ph.im, v, reason);

@@ -32,19 +32,31 @@
 //!
 //! # The roots
 //! Phillips' Eq. (34) (with the ratios of Eqs. 35-37) is within about 1% of the phugoid root for a
-//! conventional airplane. Complex Newton on `P` from there (a fixed number of steps, so that the batch loop
-//! is straight-line code) converges to full double precision; the quartic divided by the phugoid factor
-//! `lambda^2 - 2 Re(l) lambda + |l|^2` leaves the short-period quadratic, whose roots are polished by Newton
-//! on `P` too.
+//! conventional airplane; the low-frequency quadratic of the quartic, `c2 l^2 + c1 l + c0 = 0`, is a second
+//! candidate that also keeps `R_M`. Complex Newton on `P` from whichever of the two gives the smaller first
+//! step (a fixed number of steps, so that the batch loop is straight-line code) converges to full double
+//! precision; the quartic divided by the phugoid factor `lambda^2 - 2 Re(l) lambda + |l|^2` leaves the
+//! short-period quadratic, whose roots are polished by Newton on `P` too.
+//!
+//! A phugoid split into two real roots (statically unstable or heavily damped airplanes) is solved by a
+//! real branch computed alongside: real Newton from the two real roots of the low-frequency quadratic,
+//! deflation by `(lambda - r1)(lambda - r2)`, the same short-period polish. It answers where the complex
+//! branch does not and its own tests pass.
 //!
 //! # When it does not apply
-//! The solver reports a [`Fallback`] reason, and [`super::solve`] falls back to the generic path, whenever:
-//! Eq. (34) gives no oscillatory starting point; Newton's last two steps are not both below
-//! [`STEP_TOLERANCE`] of the root, or the Horner residual is above its rounding bound; the converged phugoid
-//! is real; the two modes are close (phugoid undamped frequency above [`SEPARATION`] times the short
-//! period's, where the pairing and the identification become delicate); the eigenvector formula cancels;
-//! or anything is not finite. The phugoid is the pair with the lower undamped natural frequency, as in
-//! [`super::identify_modes`], so both paths identify the modes alike.
+//! The solver reports a [`Fallback`] reason (the complex branch's), and [`super::solve`] falls back to the
+//! generic path, whenever neither branch passes. The complex branch fails when: neither start is
+//! oscillatory; Newton's last step is above [`STEP_TOLERANCE`] of the root, or did not contract by
+//! [`CONTRACTION`] without being at rounding level, or the residual is above its rounding bound; the
+//! converged phugoid is real; the phugoid's undamped frequency is above [`SEPARATION`] times the short
+//! period's (the pairing and the identification become delicate); anything is not finite. The real branch
+//! fails when: no real start; a root did not converge; the two roots coincide to 1e-6; a root lies within
+//! 1e-3 of the short-period frequency of zero (there it is ill-conditioned in the 6x6 problem and the
+//! generic path cannot be matched); the pair is not separated from the short period as above (with four
+//! real roots, both phugoid roots within [`SEPARATION`] of the smaller short-period root). The eigenvector
+//! formula cancelling is a reason too ([`Fallback::DegenerateVector`]). The phugoid is the pair with the
+//! lower undamped natural frequency, as in [`super::identify_modes`], so both paths identify the modes
+//! alike.
 
 // Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
 #![allow(clippy::needless_range_loop)]
@@ -91,7 +103,8 @@ pub enum Fallback {
     /// Newton's method on the phugoid or the short-period root did not converge (steps not contracting to
     /// rounding level, or residual above its rounding bound), e.g. a double root.
     NoConvergence = 2,
-    /// The phugoid root Newton converged to is real: a non-oscillatory phugoid.
+    /// The phugoid root the complex Newton iteration converged to is real (and the real branch did not
+    /// apply).
     NotOscillatory = 3,
     /// The phugoid and short-period undamped frequencies are within the factor [`SEPARATION`].
     RootsClose = 4,
@@ -171,6 +184,7 @@ pub(crate) trait Real:
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
     fn max(self, other: Self) -> Self;
+    fn min_of(self, other: Self) -> Self;
     fn lt(self, other: Self) -> Self::Mask;
     fn le(self, other: Self) -> Self::Mask;
     fn ne(self, other: Self) -> Self::Mask;
@@ -195,6 +209,10 @@ impl Real for f64 {
     #[inline(always)]
     fn max(self, other: Self) -> Self {
         f64::max(self, other)
+    }
+    #[inline(always)]
+    fn min_of(self, other: Self) -> Self {
+        f64::min(self, other)
     }
     #[inline(always)]
     fn lt(self, other: Self) -> bool {
@@ -287,6 +305,14 @@ impl<const L: usize> Real for Lanes<L> {
         let mut r = self.0;
         for i in 0..L {
             r[i] = self.0[i].max(o.0[i]);
+        }
+        Lanes(r)
+    }
+    #[inline(always)]
+    fn min_of(self, o: Self) -> Self {
+        let mut r = self.0;
+        for i in 0..L {
+            r[i] = self.0[i].min(o.0[i]);
         }
         Lanes(r)
     }
@@ -419,9 +445,11 @@ fn polish<T: Real, const N: usize>(c: &[T; 4], mut re: T, mut im: T) -> Polished
 /// f64`) or several.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct KernelRoots<T> {
-    /// The phugoid root in the upper half-plane.
+    /// The phugoid root in the upper half-plane, or the larger of two real roots (`ph_im == 0`).
     pub ph_re: T,
     pub ph_im: T,
+    /// The smaller root of a real phugoid pair (`ph_im == 0`; `ph_re` is then the larger).
+    pub ph_re2: T,
     /// Short period: the upper root of a complex pair (`sp_im > 0`), or the first real root (`sp_im = 0`).
     pub sp_re: T,
     pub sp_im: T,
@@ -475,32 +503,145 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> Kernel
     let start_re = T::select(start_ok, T::select(use34, e_re, q_re), zero);
     let start_im = T::select(start_ok, T::select(use34, e_im, q_im), T::splat(1.0));
 
+    // Complex branch: an oscillatory phugoid.
     let ph = polish::<T, PHUGOID_ITERATIONS>(&c, start_re, start_im);
     let ph_im = ph.im.abs();
     let ph_oscillatory = (T::splat(1e-9) * ph.re.abs()).lt(ph_im);
+    let osc =
+        short_period::<T, POLISH_SP>(&c, T::splat(-2.0) * ph.re, ph.re * ph.re + ph_im * ph_im);
+    let osc_finite = ph.re.finite() & ph_im.finite() & osc.finite;
 
-    // Deflation: P = (l^2 + a l + b)(l^2 + b1 l + b0), phugoid factor first (the small roots deflated first
-    // is the stable order).
-    let a = T::splat(-2.0) * ph.re;
-    let b = ph.re * ph.re + ph_im * ph_im;
+    // Real branch: a phugoid split into two real roots, from the real roots of the low-frequency quadratic
+    // (t = -(c1 + sign(c1) sqrt(disc)) / 2 without cancellation; roots t / c2 and c0 / t).
+    let r_disc = -q_disc;
+    let real_start = zero.le(r_disc) & c[1].ne(zero);
+    let sq = r_disc.max(zero).sqrt();
+    let t = -half_ * (c[2] + T::select(zero.le(c[2]), sq, -sq));
+    let x1 = T::select(real_start, t / c[1], zero);
+    let x2 = T::select(real_start & t.ne(zero), c[3] / t, zero);
+    let r1 = polish_real::<T, PHUGOID_ITERATIONS>(&c, x1);
+    let r2 = polish_real::<T, PHUGOID_ITERATIONS>(&c, x2);
+    let r_big = r1.re.abs().max(r2.re.abs());
+    // Two distinct roots (not one root found twice, not a near-double root) and both away from the two
+    // rigid-body roots at zero: a root within 1e-3 of the short-period frequency of zero is ill-conditioned
+    // in the 6x6 problem (it nearly forms a triple root with them), where the generic path can be off by
+    // 1e-7 relative (the structured root is right, checked at 50 digits) and agreement cannot be claimed.
+    let distinct = (T::splat(1e-6) * r_big).lt((r1.re - r2.re).abs());
+    let real = short_period::<T, POLISH_SP>(&c, -(r1.re + r2.re), r1.re * r2.re);
+    let away_from_zero = (T::splat(1e-3) * real.omega2.sqrt()).lt(r1.re.abs().min_of(r2.re.abs()));
+    // Identification as the generic path does it: with a complex short period the real pair is the
+    // phugoid when its undamped frequency is the lower (the separation test); with four real roots the
+    // phugoid is the two nearest zero, so both must lie within the separation of the short-period roots.
+    let four_real_ok =
+        !real.complex & r_big.le(T::splat(SEPARATION) * real.re.abs().min_of(real.re2.abs()));
+    let real_ok = real_start
+        & r1.converged
+        & r2.converged
+        & distinct
+        & away_from_zero
+        & real.converged
+        & real.separated
+        & (real.complex | four_real_ok)
+        & r1.re.finite()
+        & r2.re.finite()
+        & real.finite;
+
+    // Complex-branch reason, lowest code wins: select in reverse order of priority.
+    let code = |f: Fallback| T::splat(f64::from(f.code()));
+    let mut reason = zero;
+    reason = T::select(osc.separated, reason, code(Fallback::RootsClose));
+    reason = T::select(ph_oscillatory, reason, code(Fallback::NotOscillatory));
+    reason = T::select(
+        ph.converged & osc.converged,
+        reason,
+        code(Fallback::NoConvergence),
+    );
+    reason = T::select(start_ok, reason, code(Fallback::NoStartingPoint));
+    reason = T::select(osc_finite, reason, code(Fallback::NonFinite));
+    let osc_ok = reason.le(zero);
+    // The real branch answers where the complex one does not (both cannot pass: each requires its phugoid
+    // pair to be the lower-frequency one).
+    let use_real = !osc_ok & real_ok;
+    let pick = |a: T, b: T| T::select(use_real, a, b);
+    KernelRoots {
+        // Real phugoid: the dominant (larger) root first.
+        ph_re: pick(r1.re.max(r2.re), ph.re),
+        ph_im: pick(zero, ph_im),
+        ph_re2: pick(r1.re.min_of(r2.re), ph.re),
+        sp_re: pick(real.re, osc.re),
+        sp_im: pick(real.im, osc.im),
+        sp_re2: pick(real.re2, osc.re2),
+        reason: pick(zero, reason),
+    }
+}
+
+/// `N` real Newton steps from `x`, with the convergence test of [`polish`]. Straight-line.
+#[inline(always)]
+fn polish_real<T: Real, const N: usize>(c: &[T; 4], mut x: T) -> Polished<T> {
+    let [c3, c2, c1, c0] = *c;
+    let mut last = T::splat(f64::INFINITY);
+    let mut before_last = T::splat(f64::INFINITY);
+    for _ in 0..N {
+        let p = (((x + c3) * x + c2) * x + c1) * x + c0;
+        let dp = ((T::splat(4.0) * x + T::splat(3.0) * c3) * x + T::splat(2.0) * c2) * x + c1;
+        let dx = p / dp;
+        x = x - dx;
+        before_last = last;
+        last = dx * dx;
+    }
+    let m2 = x * x;
+    let p = (((x + c3) * x + c2) * x + c1) * x + c0;
+    let bound = T::splat(RESIDUAL_BOUND * f64::EPSILON) * horner_scale(c, x.abs());
+    let small = last.le(T::splat(STEP_TOLERANCE * STEP_TOLERANCE) * m2);
+    let contracted = last.le(T::splat(CONTRACTION * CONTRACTION) * before_last);
+    let noise = last.le(T::splat(NOISE_FLOOR * NOISE_FLOOR) * m2);
+    let residual = (p * p).le(bound * bound);
+    Polished {
+        re: x,
+        im: T::splat(0.0),
+        converged: small & (contracted | noise) & residual,
+    }
+}
+
+/// The short period from the quartic and the phugoid factor `lambda^2 + a lambda + b`.
+#[derive(Clone, Copy)]
+struct ShortPeriod<T: Real> {
+    /// Upper root of a complex pair, or the larger-magnitude real root.
+    re: T,
+    im: T,
+    /// The other real root (for a complex pair, `re` again).
+    re2: T,
+    complex: T::Mask,
+    converged: T::Mask,
+    /// Undamped frequency squared: `|l|^2` for a pair, `|l1 l2|` for real roots.
+    omega2: T,
+    /// The phugoid's undamped frequency within [`SEPARATION`] of it.
+    separated: T::Mask,
+    finite: T::Mask,
+}
+
+/// Deflation `P = (l^2 + a l + b)(l^2 + b1 l + b0)` (phugoid factor first: the small roots deflated first
+/// is the stable order), the quadratic's roots, polished by Newton on `P` when `POLISH_SP`.
+#[inline(always)]
+fn short_period<T: Real, const POLISH_SP: bool>(c: &[T; 4], a: T, b: T) -> ShortPeriod<T> {
+    let zero = T::splat(0.0);
     let b1 = c[0] - a;
     let b0 = c[1] - b - a * b1;
-    let half = -half_ * b1;
+    let half = T::splat(-0.5) * b1;
     let disc = half * half - b0;
-    let sp_complex = disc.lt(zero);
+    let complex = disc.lt(zero);
     let root = disc.abs().sqrt();
     // Real roots without cancellation: the larger in magnitude first, the other from the product.
     let big = half + T::select(zero.le(half), root, -root);
     let small = T::select(big.ne(zero), b0 / big, zero);
-    let s1_re = T::select(sp_complex, half, big);
-    let s1_im = T::select(sp_complex, root, zero);
-    let s2_re = T::select(sp_complex, half, small);
-    let s2_im = T::select(sp_complex, -root, zero);
-
+    let s1_re = T::select(complex, half, big);
+    let s1_im = T::select(complex, root, zero);
+    let s2_re = T::select(complex, half, small);
+    let s2_im = T::select(complex, -root, zero);
     let (sp, sp2) = if POLISH_SP {
         (
-            polish::<T, SHORT_PERIOD_ITERATIONS>(&c, s1_re, s1_im),
-            polish::<T, SHORT_PERIOD_ITERATIONS>(&c, s2_re, s2_im),
+            polish::<T, SHORT_PERIOD_ITERATIONS>(c, s1_re, s1_im),
+            polish::<T, SHORT_PERIOD_ITERATIONS>(c, s2_re, s2_im),
         )
     } else {
         let yes = zero.le(zero);
@@ -518,38 +659,19 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> Kernel
         )
     };
     // A complex pair stays a pair: only its upper root is used, and the second polish is ignored.
-    let sp_converged = sp.converged & (sp_complex | sp2.converged);
-    let sp_im = T::select(sp_complex, sp.im.abs(), zero);
-    let sp_re2 = T::select(sp_complex, sp.re, sp2.re);
-    // Undamped frequencies squared: |l|^2 for a pair, |l1 l2| for real roots.
-    let omega_sp2 = T::select(
-        sp_complex,
-        sp.re * sp.re + sp_im * sp_im,
-        (sp.re * sp2.re).abs(),
-    );
-    let separated = b.le(T::splat(SEPARATION * SEPARATION) * omega_sp2);
-    let finite =
-        ph.re.finite() & ph_im.finite() & sp.re.finite() & sp_im.finite() & sp_re2.finite();
-
-    // Lowest code wins: select in reverse order of priority.
-    let code = |f: Fallback| T::splat(f64::from(f.code()));
-    let mut reason = zero;
-    reason = T::select(separated, reason, code(Fallback::RootsClose));
-    reason = T::select(ph_oscillatory, reason, code(Fallback::NotOscillatory));
-    reason = T::select(
-        ph.converged & sp_converged,
-        reason,
-        code(Fallback::NoConvergence),
-    );
-    reason = T::select(start_ok, reason, code(Fallback::NoStartingPoint));
-    reason = T::select(finite, reason, code(Fallback::NonFinite));
-    KernelRoots {
-        ph_re: ph.re,
-        ph_im,
-        sp_re: sp.re,
-        sp_im,
-        sp_re2,
-        reason,
+    let converged = sp.converged & (complex | sp2.converged);
+    let im = T::select(complex, sp.im.abs(), zero);
+    let re2 = T::select(complex, sp.re, sp2.re);
+    let omega2 = T::select(complex, sp.re * sp.re + im * im, (sp.re * sp2.re).abs());
+    ShortPeriod {
+        re: sp.re,
+        im,
+        re2,
+        complex,
+        converged,
+        omega2,
+        separated: b.abs().le(T::splat(SEPARATION * SEPARATION) * omega2),
+        finite: sp.re.finite() & im.finite() & re2.finite(),
     }
 }
 
@@ -621,8 +743,12 @@ pub fn solve(d: &Derivatives) -> Result<ExactSolution, Fallback> {
     if let Some(reason) = Fallback::from_code(k.reason as u8) {
         return Err(reason);
     }
-    let ph = Complex64::new(k.ph_re, k.ph_im);
-    let phugoid = Roots::Oscillatory(PerTau(ph));
+    let phugoid = if k.ph_im > 0.0 {
+        Roots::Oscillatory(PerTau(Complex64::new(k.ph_re, k.ph_im)))
+    } else {
+        Roots::from_pair(k.ph_re.into(), k.ph_re2.into())
+    };
+    let ph = phugoid.dominant();
     let short_period = if k.sp_im > 0.0 {
         Roots::Oscillatory(PerTau(Complex64::new(k.sp_re, k.sp_im)))
     } else {
