@@ -143,7 +143,8 @@ class Mode:
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready: complex numbers as ``[re, im]``, the eigenvector as six ``[re, im]`` (or None); the
         keys of the CLI's ``--format json`` modes, plus the dimensionless frequencies and times."""
-        out: dict[str, Any] = {
+        out: dict[str, Any] = {"equations": dict(_phugoid.EQUATIONS)[self.method]} if self.method in _phugoid.METHODS else {}
+        out |= {
             "eigenvalue": _pair(self.eigenvalue),
             "roots": [_pair(z) for z in self.roots],
             "eigenvector": None
