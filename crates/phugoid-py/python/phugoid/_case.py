@@ -16,7 +16,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from . import _phugoid
-from ._convert import as_float_array
+from ._convert import REQUIRED, as_float_array
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -440,6 +440,10 @@ class Case:
                     f"unknown argument {k!r}{_suggest(k, allowed)}: expected the derivatives "
                     f"({', '.join(DERIVATIVE_ARGS)}) or dimensional inputs ({', '.join(DIMENSIONAL_ARGS)})"
                 )
+        form = "derivatives" if any(k in _phugoid.DERIVATIVE_NAMES for k in kwargs) else "dimensional"
+        for k, v in kwargs.items():
+            if v is None and k in REQUIRED and not (form == "derivatives" and k in ("airspeed", "chord")):
+                raise ValueError(f"{k} = None: expected a number")
         self._inputs: dict[str, float] = {
             k: _scalar(k, v) for k, v in kwargs.items() if v is not None
         }
