@@ -190,6 +190,8 @@ pub(crate) trait Real:
     fn ne(self, other: Self) -> Self::Mask;
     fn finite(self) -> Self::Mask;
     fn select(mask: Self::Mask, yes: Self, no: Self) -> Self;
+    /// True when every lane of `mask` is.
+    fn all(mask: Self::Mask) -> bool;
 }
 
 impl Real for f64 {
@@ -229,6 +231,10 @@ impl Real for f64 {
     #[inline(always)]
     fn finite(self) -> bool {
         self.is_finite()
+    }
+    #[inline(always)]
+    fn all(mask: bool) -> bool {
+        mask
     }
     #[inline(always)]
     fn select(mask: bool, yes: Self, no: Self) -> Self {
@@ -343,6 +349,10 @@ impl<const L: usize> Real for Lanes<L> {
     #[inline(always)]
     fn finite(self) -> Self::Mask {
         LaneMask(self.0.map(f64::is_finite))
+    }
+    #[inline(always)]
+    fn all(m: Self::Mask) -> bool {
+        m.0.iter().all(|&x| x)
     }
     #[inline(always)]
     fn select(m: Self::Mask, yes: Self, no: Self) -> Self {
@@ -511,6 +521,31 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> Kernel
         short_period::<T, POLISH_SP>(&c, T::splat(-2.0) * ph.re, ph.re * ph.re + ph_im * ph_im);
     let osc_finite = ph.re.finite() & ph_im.finite() & osc.finite;
 
+    // Complex-branch reason, lowest code wins: select in reverse order of priority.
+    let code = |f: Fallback| T::splat(f64::from(f.code()));
+    let mut reason = zero;
+    reason = T::select(osc.separated, reason, code(Fallback::RootsClose));
+    reason = T::select(ph_oscillatory, reason, code(Fallback::NotOscillatory));
+    reason = T::select(
+        ph.converged & osc.converged,
+        reason,
+        code(Fallback::NoConvergence),
+    );
+    reason = T::select(start_ok, reason, code(Fallback::NoStartingPoint));
+    reason = T::select(osc_finite, reason, code(Fallback::NonFinite));
+    let osc_ok = reason.le(zero);
+    if T::all(osc_ok) {
+        // The common case, every lane answered: skip the real branch.
+        return KernelRoots {
+            ph_re: ph.re,
+            ph_im,
+            ph_re2: ph.re,
+            sp_re: osc.re,
+            sp_im: osc.im,
+            sp_re2: osc.re2,
+            reason,
+        };
+    }
     // Real branch: a phugoid split into two real roots, from the real roots of the low-frequency quadratic
     // (t = -(c1 + sign(c1) sqrt(disc)) / 2 without cancellation; roots t / c2 and c0 / t).
     let r_disc = -q_disc;
@@ -546,19 +581,6 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> Kernel
         & r2.re.finite()
         & real.finite;
 
-    // Complex-branch reason, lowest code wins: select in reverse order of priority.
-    let code = |f: Fallback| T::splat(f64::from(f.code()));
-    let mut reason = zero;
-    reason = T::select(osc.separated, reason, code(Fallback::RootsClose));
-    reason = T::select(ph_oscillatory, reason, code(Fallback::NotOscillatory));
-    reason = T::select(
-        ph.converged & osc.converged,
-        reason,
-        code(Fallback::NoConvergence),
-    );
-    reason = T::select(start_ok, reason, code(Fallback::NoStartingPoint));
-    reason = T::select(osc_finite, reason, code(Fallback::NonFinite));
-    let osc_ok = reason.le(zero);
     // The real branch answers where the complex one does not (both cannot pass: each requires its phugoid
     // pair to be the lower-frequency one).
     let use_real = !osc_ok & real_ok;
