@@ -128,6 +128,8 @@ def check_size(arrays: dict[str, np.ndarray], bytes_per_point: int) -> None:
         return
     points = math.prod(shape)
     need = points * bytes_per_point
+    if need < 2**28:
+        return  # a few hundred MB at most: not worth reading the system's memory figures
     have = _available_bytes()
     if have is not None and need > have:
         raise GridTooLarge(
