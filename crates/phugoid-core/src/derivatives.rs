@@ -50,8 +50,15 @@ impl Derivatives {
 
     /// All finite, and `rg > 0` (gravity and airspeed are positive, and every approximation scales by it).
     pub fn validate(&self) -> Result<(), InputError> {
+        // The field name is formatted only on failure: this runs once per point in batch evaluation.
         for (name, value) in Self::NAMES.iter().zip(self.to_array()) {
-            finite(&format!("derivatives.{name}"), value)?;
+            if !value.is_finite() {
+                return Err(InputError::new(
+                    format!("derivatives.{name}"),
+                    value,
+                    "a finite number",
+                ));
+            }
         }
         positive("derivatives.rg", self.rg)?;
         Ok(())
