@@ -444,3 +444,21 @@ fn trimmed_header_says_what_is_recomputed() {
         assert!((table.values("point_cl").unwrap()[i] - cl).abs() < 1e-12 * cl);
     }
 }
+
+#[test]
+fn points_outside_the_grid_are_errors() {
+    let axis = Axis::linear(Parameter::Airspeed, 40.0, 80.0, 5).unwrap();
+    let sweep = SweepSpec::new(dimensional(), vec![axis]).build().unwrap();
+    assert!(matches!(
+        sweep.model_at(5),
+        Err(SweepError::Range { len: 5, .. })
+    ));
+    assert!(matches!(
+        sweep.model_with(&[50.0, 1.0]),
+        Err(SweepError::PointLength {
+            expected: 1,
+            got: 2
+        })
+    ));
+    assert!(sweep.model_at(4).is_ok());
+}

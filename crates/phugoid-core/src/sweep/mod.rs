@@ -174,9 +174,14 @@ pub enum SweepError {
         /// Points in the grid.
         len: usize,
     },
-    /// An empty method list.
-    #[error("methods = []: expected at least one method")]
-    NoMethods,
+    /// A point given with the wrong number of values.
+    #[error("point of {got} values: expected one per axis ({expected})")]
+    PointLength {
+        /// Number of axes.
+        expected: usize,
+        /// Number of values given.
+        got: usize,
+    },
 }
 
 fn format_point(parameters: &[Parameter], values: &[f64]) -> String {
@@ -347,11 +352,24 @@ impl Sweep {
     /// The model at swept values `values` (one per axis, in axis order): see [`parameter`] for the order in
     /// which they are applied.
     pub fn model_with(&self, values: &[f64]) -> Result<Model, SweepError> {
+        if values.len() != self.grid.axes().len() {
+            return Err(SweepError::PointLength {
+                expected: self.grid.axes().len(),
+                got: values.len(),
+            });
+        }
         self.resolve(values).map(|(model, _)| model)
     }
 
-    /// The model at grid point `index`.
+    /// The model at grid point `index` (`index < len()`).
     pub fn model_at(&self, index: usize) -> Result<Model, SweepError> {
+        if index >= self.len() {
+            return Err(SweepError::Range {
+                start: index,
+                end: index + 1,
+                len: self.len(),
+            });
+        }
         self.model_with(&self.grid.point(index))
     }
 
