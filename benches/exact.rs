@@ -11,7 +11,7 @@ use phugoid_core::batch::{self, BatchOptions, ModeOutput};
 use phugoid_core::exact::{self, structured};
 use phugoid_core::system::system_matrix;
 use phugoid_core::{Complex64, Derivatives};
-use phugoid_suite::Columns;
+use phugoid_suite::{Columns, Family};
 use std::hint::black_box;
 
 const SEED: u64 = 2026;
@@ -54,15 +54,34 @@ impl Buffers {
 
 fn solvers(c: &mut Criterion) {
     const N: usize = 10_000;
-    let ds = airplanes(N);
-    let cols = Columns::new(&ds);
-    let mut g = c.benchmark_group("exact_1e4");
+    group(c, "exact_1e4", &airplanes(N));
+    // The same generator restricted to the conventional families (general aviation, transport, divergent
+    // thrust), where the structured path almost never falls back.
+    let conventional: Vec<Derivatives> = phugoid_suite::generate(SEED, 2 * N)
+        .into_iter()
+        .filter(|g| {
+            matches!(
+                g.family,
+                Family::GeneralAviation | Family::Transport | Family::Divergent
+            )
+        })
+        .map(|g| g.derivatives)
+        .take(N)
+        .collect();
+    group(c, "exact_1e4_conventional", &conventional);
+}
+
+fn group(c: &mut Criterion, name: &str, ds: &[Derivatives]) {
+    const N: usize = 10_000;
+    assert_eq!(ds.len(), N);
+    let cols = Columns::new(ds);
+    let mut g = c.benchmark_group(name);
     g.throughput(Throughput::Elements(N as u64));
     g.sample_size(10);
     g.bench_function("nalgebra_complex_eigenvalues", |b| {
         b.iter(|| {
             let mut acc = 0.0;
-            for d in &ds {
+            for d in ds {
                 let ev = system_matrix(black_box(d)).complex_eigenvalues();
                 acc += ev[0].re;
             }
@@ -79,7 +98,7 @@ fn solvers(c: &mut Criterion) {
     g.bench_function("faer_eigen", |b| {
         b.iter(|| {
             let mut acc = 0.0;
-            for d in &ds {
+            for d in ds {
                 let a = system_matrix(black_box(d));
                 let m = faer::Mat::<f64>::from_fn(6, 6, |i, j| a[(i, j)]);
                 if let Ok(e) = m.eigen() {

@@ -11,7 +11,11 @@
 //! (its backward error is of order eps times the matrix, whose kinematic unit entries are hundreds of times
 //! the phugoid eigenvalue). So each case is checked against `1e-12` of the eigenvalue *plus* the generic
 //! path's own error bound, `GENERIC_ERROR` times `eps |A|` (the backward error of a backward-stable
-//! eigen-solver), and the share of cases within 1e-12 relative is reported and bounded.
+//! eigen-solver) times, where that is exceeded, the eigenvalue's condition number; and the share of cases
+//! within 1e-12 relative is reported and bounded. On the 10^6 set 99.9% of the structured cases agree to
+//! 1e-12 relative; the worst (5e-10) is a divergent, nearly critically damped phugoid, 1.6e-4 + 6.5e-5 i,
+//! condition number about 1e6, where the structured root agrees with 50-digit mpmath to all 17 digits and
+//! the generic one does not.
 
 use phugoid_core::exact::{self, Path};
 use phugoid_core::{Complex64, Roots};
@@ -32,6 +36,17 @@ struct Tally {
     within_relative: usize,
     worst_relative: f64,
     worst_scaled: f64,
+    worst_kappa: f64,
+}
+
+/// The condition number `|w| |v| / |w^T v|` of the eigenvalue `lambda` of the matrix of Eq. (1), with the
+/// right and left eigenvectors from the generic path's null-vector routine.
+fn condition(d: &phugoid_core::Derivatives, lambda: Complex64) -> f64 {
+    let a = phugoid_core::system::system_matrix(d);
+    let v = exact::null_vector(&a, lambda).expect("right vector");
+    let w = exact::null_vector(&a.transpose(), lambda).expect("left vector");
+    let dot: Complex64 = w.iter().zip(v.iter()).map(|(x, y)| x * y).sum();
+    w.norm() * v.norm() / dot.norm()
 }
 
 fn same_kind(a: &Roots, b: &Roots) -> bool {
@@ -93,11 +108,18 @@ fn check(generated: &[Generated]) -> Tally {
             t.worst_relative = t.worst_relative.max(relative);
             t.worst_scaled = t.worst_scaled.max(err / eps_a);
             all_relative &= relative <= RELATIVE;
-            assert!(
-                err <= RELATIVE * scale + GENERIC_ERROR * eps_a,
-                "case {i}: |structured - generic| = {err:e} for |lambda| = {scale:e}, eps |A| = \
-                 {eps_a:e}: structured {a:?} generic {b:?} ({d:?})"
-            );
+            if err > RELATIVE * scale + GENERIC_ERROR * eps_a {
+                // Beyond the plain backward-error bound: allow for the eigenvalue's condition number
+                // (the textbook first-order bound |d lambda| <= kappa |E|), computed independently of
+                // both solvers' closed forms from the SVD null vectors of A - lambda I and its transpose.
+                let kappa = condition(d, a.dominant());
+                t.worst_kappa = t.worst_kappa.max(kappa);
+                assert!(
+                    err <= RELATIVE * scale + GENERIC_ERROR * kappa * eps_a,
+                    "case {i}: |structured - generic| = {err:e} for |lambda| = {scale:e}, eps |A| = \
+                     {eps_a:e}, kappa = {kappa:e}: structured {a:?} generic {b:?} ({d:?})"
+                );
+            }
         }
         t.within_relative += usize::from(all_relative);
         // The rigid-body roots are exact zeros on the structured path.
@@ -109,7 +131,7 @@ fn check(generated: &[Generated]) -> Tally {
 fn report(t: &Tally) {
     eprintln!(
         "{} cases: {} structured, fallbacks {:?} ({:.3}%); within 1e-12 relative: {} ({:.3}% of structured); \
-         worst relative {:e}, worst in units of eps |A| {:.2}",
+         worst relative {:e}, worst in units of eps |A| {:.2}, largest condition number needed {:.3e}",
         t.cases,
         t.structured,
         t.fallbacks,
@@ -117,7 +139,8 @@ fn report(t: &Tally) {
         t.within_relative,
         100.0 * t.within_relative as f64 / t.structured as f64,
         t.worst_relative,
-        t.worst_scaled
+        t.worst_scaled,
+        t.worst_kappa
     );
 }
 

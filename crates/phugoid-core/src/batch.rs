@@ -611,19 +611,38 @@ fn vectors(
         let li = lanes_of(&im[i0..i0 + LANES]);
         let (w, sound) = structured::raw_vector_lanes(&x, lr, li);
         let (norm, zeta, pr, pi) = normalization(&w);
+        // The normalized components lane-wise: w times conj(zeta) / (|zeta| |w|).
+        let mut z = [Lanes([0.0; LANES]); 12];
+        for k in 0..6 {
+            let (a, b) = (w[2 * k], w[2 * k + 1]);
+            z[2 * k] = a * pr - b * pi;
+            z[2 * k + 1] = a * pi + b * pr;
+        }
         for l in 0..LANES {
-            let mut wl = [0.0; 12];
-            for k in 0..12 {
-                wl[k] = w[k].0[l];
-            }
             let i = i0 + l;
-            finish_vector(
-                &wl,
-                (norm.0[l], zeta.0[l], pr.0[l], pi.0[l]),
-                sound.0[l],
-                &mut out[6 * i..6 * i + 6],
-                &mut reason[i],
-            );
+            let dst = &mut out[6 * i..6 * i + 6];
+            if zeta.0[l] > 1e-12 * norm.0[l] {
+                for (k, c) in dst.iter_mut().enumerate() {
+                    *c = Complex64::new(z[2 * k].0[l], z[2 * k + 1].0[l]);
+                }
+                // Real by construction; clear what rounding leaves.
+                dst[4].im = 0.0;
+                if reason[i] == 0 && !(sound.0[l] && norm.0[l].is_finite()) {
+                    reason[i] = Fallback::DegenerateVector.code();
+                }
+            } else {
+                let mut wl = [0.0; 12];
+                for k in 0..12 {
+                    wl[k] = w[k].0[l];
+                }
+                finish_vector(
+                    &wl,
+                    (norm.0[l], zeta.0[l], pr.0[l], pi.0[l]),
+                    sound.0[l],
+                    dst,
+                    &mut reason[i],
+                );
+            }
         }
     }
     for i in full..n {
