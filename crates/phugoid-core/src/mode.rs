@@ -106,7 +106,8 @@ impl Roots {
         let [a, b] = self.both();
         let product = (a * b).re;
         if product > 0.0 {
-            Some(-(a + b).re / (2.0 * product.sqrt()))
+            // `+ 0.0` turns the -0.0 of an undamped pair into 0.0 for reports.
+            Some(-(a + b).re / (2.0 * product.sqrt()) + 0.0)
         } else {
             None
         }
