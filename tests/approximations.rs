@@ -182,3 +182,28 @@ fn approximate_eigenvectors_satisfy_their_defining_relations() {
         }
     }
 }
+
+/// `estimate_roots` gives bit for bit the roots of `estimate`, and fails exactly where it fails.
+#[test]
+fn roots_only_path_equals_the_full_estimate() {
+    let mut models = airplanes(500, 3);
+    models.push(Model::from_derivatives(Derivatives::PAPER));
+    models.push(Model::from_derivatives(Derivatives {
+        rm_alpha: 0.0,
+        ..Derivatives::PAPER
+    }));
+    models.push(Model::from_derivatives(Derivatives {
+        rm_alpha: 0.002,
+        ..Derivatives::PAPER
+    }));
+    for model in models {
+        for method in Method::ALL {
+            let full = estimate(method, &model).map(|s| s.roots);
+            assert_eq!(
+                phugoid_core::approx::estimate_roots(method, &model),
+                full,
+                "{method}"
+            );
+        }
+    }
+}

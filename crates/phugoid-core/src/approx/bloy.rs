@@ -10,16 +10,24 @@ use num_complex::Complex64;
 /// Eq. (6): `lambda = b ± i sqrt(R_g (-R_z + R_M R_z,alpha / R_M,alpha) - b^2)` with
 /// `b = R_x/2 - R_M (R_x,alpha - R_g) / (2 R_M,alpha)`, and the eigenvector of Eq. (7).
 pub fn bloy(d: &Derivatives) -> Result<ModeSolution, NotApplicable> {
+    let roots = roots(d)?;
+    Ok(ModeSolution {
+        roots,
+        eigenvector: eigenvector(d, roots.dominant()),
+    })
+}
+
+/// The roots of Eq. (6) alone (no eigenvector).
+pub fn roots(d: &Derivatives) -> Result<Roots, NotApplicable> {
     if d.rm_alpha == 0.0 {
         return Err(NotApplicable::Singular("R_M,alpha = 0 in Eq. (6)"));
     }
     let m = d.rm / d.rm_alpha;
     let b = 0.5 * d.rx - 0.5 * m * (d.rx_alpha - d.rg);
-    let roots = Roots::from_discriminant(b, b * b - d.rg * (-d.rz + m * d.rz_alpha));
-    Ok(ModeSolution {
-        roots,
-        eigenvector: eigenvector(d, roots.dominant()),
-    })
+    Ok(Roots::from_discriminant(
+        b,
+        b * b - d.rg * (-d.rz + m * d.rz_alpha),
+    ))
 }
 
 /// Eq. (7) for the eigenvalue `lambda`: with `m = R_M / R_M,alpha`,

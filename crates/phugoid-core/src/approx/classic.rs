@@ -10,9 +10,14 @@ use num_complex::Complex64;
 /// damping term). Speed is the only thing it depends on: `omega = sqrt(2) g / V0`. No eigenvector.
 pub fn lanchester(d: &Derivatives) -> ModeSolution {
     ModeSolution {
-        roots: Roots::Oscillatory(PerTau(Complex64::new(0.0, std::f64::consts::SQRT_2 * d.rg))),
+        roots: lanchester_roots(d),
         eigenvector: None,
     }
+}
+
+/// The roots of [`lanchester`].
+pub fn lanchester_roots(d: &Derivatives) -> Roots {
+    Roots::Oscillatory(PerTau(Complex64::new(0.0, std::f64::consts::SQRT_2 * d.rg)))
 }
 
 /// Eq. (11): `lambda = R_g [-(C_D/C_L) ± i sqrt(2 - (C_D/C_L)^2)]`, with the eigenvector of Eq. (12),
@@ -21,13 +26,17 @@ pub fn lanchester(d: &Derivatives) -> ModeSolution {
 /// This is Eqs. (6)-(7) after Eqs. (8)-(10) (`R_z = -2 R_g`, `R_x = -2 R_g C_D/C_L`, `R_M = 0`); it is what
 /// the paper printed as the "Eqs. (6) and (7)" solution of its Results example.
 pub fn classic(d: &Derivatives, cd_over_cl: f64) -> ModeSolution {
-    let rg = d.rg;
-    let roots =
-        Roots::from_discriminant(-rg * cd_over_cl, rg * rg * (cd_over_cl * cd_over_cl - 2.0));
+    let roots = classic_roots(d, cd_over_cl);
     ModeSolution {
         roots,
-        eigenvector: eigenvector(rg, roots.dominant()),
+        eigenvector: eigenvector(d.rg, roots.dominant()),
     }
+}
+
+/// The roots of Eq. (11) alone (no eigenvector).
+pub fn classic_roots(d: &Derivatives, cd_over_cl: f64) -> Roots {
+    let rg = d.rg;
+    Roots::from_discriminant(-rg * cd_over_cl, rg * rg * (cd_over_cl * cd_over_cl - 2.0))
 }
 
 /// Eq. (12) for the eigenvalue `lambda`.

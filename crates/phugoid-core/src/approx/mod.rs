@@ -5,7 +5,8 @@ pub mod bloy;
 pub mod classic;
 pub mod phillips;
 
-use crate::mode::ModeSolution;
+use crate::damping::PhugoidRatios;
+use crate::mode::{ModeSolution, Roots};
 use crate::Model;
 use std::fmt;
 use std::str::FromStr;
@@ -130,9 +131,7 @@ pub fn estimate(method: Method, model: &Model) -> Result<ModeSolution, NotApplic
     let d = &model.derivatives;
     let drag_to_lift = || model.cd_over_cl.ok_or(NotApplicable::NeedsDragToLift);
     let solution = match method {
-        Method::Exact => crate::exact::solve(d)
-            .map(|s| s.phugoid)
-            .map_err(|_| NotApplicable::Singular("exact solver failed"))?,
+        Method::Exact => exact_phugoid(model)?,
         Method::Lanchester => classic::lanchester(d),
         Method::Classic => classic::classic(d, drag_to_lift()?),
         Method::Bloy => bloy::bloy(d)?,
@@ -140,8 +139,37 @@ pub fn estimate(method: Method, model: &Model) -> Result<ModeSolution, NotApplic
         Method::PhillipsLevel => phillips::phillips_level(d, drag_to_lift()?)?,
         Method::PhillipsQuadratic => phillips::phillips_quadratic(d)?,
     };
-    if solution.roots.is_finite() {
-        Ok(solution)
+    finite(solution.roots)?;
+    Ok(solution)
+}
+
+/// The phugoid roots by `method`, without the eigenvector: what a sweep or a vectorized call that reports
+/// eigenvalues needs, at a fraction of [`estimate`]'s cost. Same roots, same "not applicable" cases.
+pub fn estimate_roots(method: Method, model: &Model) -> Result<Roots, NotApplicable> {
+    let d = &model.derivatives;
+    let drag_to_lift = || model.cd_over_cl.ok_or(NotApplicable::NeedsDragToLift);
+    let roots = match method {
+        Method::Exact => exact_phugoid(model)?.roots,
+        Method::Lanchester => classic::lanchester_roots(d),
+        Method::Classic => classic::classic_roots(d, drag_to_lift()?),
+        Method::Bloy => bloy::roots(d)?,
+        Method::Phillips => phillips::eq34(d, &PhugoidRatios::new(d)?)?,
+        Method::PhillipsLevel => phillips::eq38(d, drag_to_lift()?, &PhugoidRatios::new(d)?),
+        Method::PhillipsQuadratic => phillips::phillips_quadratic_roots(d)?,
+    };
+    finite(roots)?;
+    Ok(roots)
+}
+
+fn exact_phugoid(model: &Model) -> Result<ModeSolution, NotApplicable> {
+    crate::exact::solve(&model.derivatives)
+        .map(|s| s.phugoid)
+        .map_err(|_| NotApplicable::Singular("exact solver failed"))
+}
+
+fn finite(roots: Roots) -> Result<(), NotApplicable> {
+    if roots.is_finite() {
+        Ok(())
     } else {
         Err(NotApplicable::Singular("non-finite result"))
     }

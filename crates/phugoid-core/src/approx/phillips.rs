@@ -191,3 +191,11 @@ pub fn phillips_quadratic(d: &Derivatives) -> Result<ModeSolution, NotApplicable
         eigenvector: roots.oscillatory().and_then(|l| eigenvector(l.0, &c)),
     })
 }
+
+/// The roots of [`phillips_quadratic`] alone (no eigenvector).
+pub fn phillips_quadratic_roots(d: &Derivatives) -> Result<Roots, NotApplicable> {
+    Ok(eq22(
+        d,
+        &ComplexCoefficients::exact(d, natural_frequency(d)?),
+    ))
+}
