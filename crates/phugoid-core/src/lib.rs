@@ -36,7 +36,7 @@ pub mod system;
 pub mod units;
 
 pub use analysis::{Analysis, Approximation};
-pub use approx::{estimate, Method, NotApplicable};
+pub use approx::{estimate, estimate_roots, Method, NotApplicable};
 pub use case::{AeroCoefficients, Airplane, Case, DragPolar, FlightCondition, Thrust};
 pub use damping::{DampingSplit, PhugoidRatios};
 pub use derivatives::{Derivatives, Model};

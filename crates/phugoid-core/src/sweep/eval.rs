@@ -2,10 +2,11 @@
 
 use super::table::{Column, ColumnKind, PointFailure, Status, StatusColumn, SweepTable};
 use super::{track, Sweep};
+use crate::approx::estimate_roots;
 use crate::damping::{DampingSplit, PhugoidRatios};
 use crate::mode::Roots;
 use crate::units::ReferenceScales;
-use crate::{estimate, exact, Method, Model};
+use crate::{exact, Method, Model};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use std::ops::Range;
@@ -289,8 +290,8 @@ fn point(
         }
     }
     for (k, m) in layout.methods.iter().enumerate().skip(1) {
-        statuses[k] = match estimate(*m, &model) {
-            Ok(sol) => fill_mode(&mut row[layout.block(k)], &sol.roots, scales.as_ref()),
+        statuses[k] = match estimate_roots(*m, &model) {
+            Ok(roots) => fill_mode(&mut row[layout.block(k)], &roots, scales.as_ref()),
             Err(why) => Status::NotApplicable(why),
         };
     }

@@ -17,9 +17,10 @@
 //! left end), to a relative width of 1e-12 of the parameter.
 
 use super::{Parameter, Sweep, SweepError};
+use crate::approx::estimate_roots;
 use crate::error::Error;
 use crate::mode::Roots;
-use crate::{estimate, exact, Derivatives, Method};
+use crate::{exact, Derivatives, Method};
 use num_complex::Complex64;
 
 /// The exact modes along a one-parameter sweep, followed by continuity.
@@ -315,8 +316,7 @@ fn bisect_method(
         let Some(roots) = sweep
             .model_with(&[mid])
             .ok()
-            .and_then(|m| estimate(method, &m).ok())
-            .map(|s| s.roots)
+            .and_then(|m| estimate_roots(method, &m).ok())
         else {
             break;
         };
@@ -348,7 +348,7 @@ pub(crate) fn crossings(sweep: &Sweep, event: Event) -> Result<Vec<Crossing>, Sw
                 .par_iter()
                 .map(|x| {
                     let model = sweep.model_with(&[*x]).ok()?;
-                    estimate(*method, &model).ok().map(|s| s.roots)
+                    estimate_roots(*method, &model).ok()
                 })
                 .collect()
         };
