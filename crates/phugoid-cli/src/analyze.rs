@@ -129,6 +129,5 @@ pub fn run(args: Args) -> Result<(), UserError> {
         Format::Text => report::text(&analysis, &source),
         Format::Json => report::json(&analysis, &source)? + "\n",
     };
-    print!("{out}");
-    Ok(())
+    crate::output::print_stdout(&out)
 }

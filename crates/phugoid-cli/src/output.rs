@@ -141,3 +141,14 @@ pub fn set_output_mode(file: &std::fs::File, path: &Path) -> Result<(), UserErro
     let _ = (file, path);
     Ok(())
 }
+
+/// Print `text` on standard output. A closed pipe (`phugoid analyze | head -1`) ends the output quietly;
+/// any other failure (a full disk, say) is an error naming standard output, never a panic as `print!` gives.
+pub fn print_stdout(text: &str) -> Result<(), UserError> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(UserError(format!("cannot write to standard output: {e}"))),
+    }
+}

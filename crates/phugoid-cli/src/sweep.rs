@@ -660,7 +660,7 @@ pub fn run(args: Args, matches: &ArgMatches) -> Result<(), UserError> {
         );
         // The summary goes where it does not mix with a table on standard output.
         if output.is_some() {
-            print!("{summary}");
+            crate::output::print_stdout(&summary)?;
         } else {
             eprint!("{summary}");
         }

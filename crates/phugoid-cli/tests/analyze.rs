@@ -412,3 +412,37 @@ fn non_oscillatory_and_divergent_phugoids_are_results() {
     assert!(j["modes"].get("phillips_quadratic").is_none());
     assert!(j["not_applicable"]["phillips_quadratic"].is_string());
 }
+
+/// A full disk on standard output is an error with exit code 2, not a panic; a closed pipe ends quietly.
+#[test]
+fn full_disk_on_stdout_is_exit_2_and_closed_pipe_is_quiet() {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full exists on Linux");
+    let out = Command::new(env!("CARGO_BIN_EXE_phugoid"))
+        .args(["analyze", "--format", "json"])
+        .stdout(full)
+        .output()
+        .expect("the phugoid binary runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("standard output") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+
+    let mut child = Command::new(env!("CARGO_BIN_EXE_phugoid"))
+        .arg("analyze")
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the phugoid binary runs");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("it ends");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success() && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+}
