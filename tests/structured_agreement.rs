@@ -32,6 +32,8 @@ const RELATIVE: f64 = 1e-12;
 struct Tally {
     cases: usize,
     structured: usize,
+    /// Answered by the second tier (4x4 Schur + Bairstow), per reason the fast kernel declined.
+    polished: [usize; 6],
     fallbacks: [usize; 6],
     within_relative: usize,
     worst_relative: f64,
@@ -80,6 +82,8 @@ fn check(generated: &[Generated]) -> Tally {
                 );
                 continue;
             }
+            // The second tier is held to the same bounds as the fast kernel.
+            Path::Polished(reason) => t.polished[usize::from(reason.code() - 1)] += 1,
             Path::Structured => t.structured += 1,
         }
         // Same identification: the same kind of roots for each mode, and the same assignment (the phugoid
@@ -128,16 +132,24 @@ fn check(generated: &[Generated]) -> Tally {
     t
 }
 
+/// Cases answered by the structured solver's two tiers (not the generic path).
+fn answered(t: &Tally) -> usize {
+    t.structured + t.polished.iter().sum::<usize>()
+}
+
 fn report(t: &Tally) {
     eprintln!(
-        "{} cases: {} structured, fallbacks {:?} ({:.3}%); within 1e-12 relative: {} ({:.3}% of structured); \
-         worst relative {:e}, worst in units of eps |A| {:.2}, largest condition number needed {:.3e}",
+        "{} cases: {} structured, polished (tier 2) {:?} ({:.3}%), generic fallbacks {:?} ({:.3}%); within \
+         1e-12 relative: {} ({:.3}% of structured + polished); worst relative {:e}, worst in units of eps |A| \
+         {:.2}, largest condition number needed {:.3e}",
         t.cases,
         t.structured,
+        t.polished,
+        100.0 * t.polished.iter().sum::<usize>() as f64 / t.cases as f64,
         t.fallbacks,
-        100.0 * (t.cases - t.structured) as f64 / t.cases as f64,
+        100.0 * t.fallbacks.iter().sum::<usize>() as f64 / t.cases as f64,
         t.within_relative,
-        100.0 * t.within_relative as f64 / t.structured as f64,
+        100.0 * t.within_relative as f64 / answered(t) as f64,
         t.worst_relative,
         t.worst_scaled,
         t.worst_kappa
@@ -150,7 +162,7 @@ fn structured_agrees_with_generic_on_20000_airplanes() {
     report(&t);
     // The generic path's error exceeds 1e-12 relative only on a small share of the cases (see the module
     // documentation); everything else agrees to the issue's bound.
-    assert!(t.within_relative as f64 >= 0.95 * t.structured as f64);
+    assert!(t.within_relative as f64 >= 0.95 * answered(&t) as f64);
     // Most generated airplanes are conventional: the structured path answers for most.
     assert!(t.structured as f64 >= 0.8 * t.cases as f64);
 }
@@ -160,5 +172,5 @@ fn structured_agrees_with_generic_on_20000_airplanes() {
 fn structured_agrees_with_generic_on_a_million_airplanes() {
     let t = check(&phugoid_suite::generate(2026, 1_000_000));
     report(&t);
-    assert!(t.within_relative as f64 >= 0.95 * t.structured as f64);
+    assert!(t.within_relative as f64 >= 0.95 * answered(&t) as f64);
 }

@@ -1,6 +1,8 @@
 //! Each fallback reason of the structured solver forced by a constructed or generated case, and what the
-//! caller then gets: exactly the generic path's answer (single solve) or its values with the reason counted
-//! (batch).
+//! caller then gets: the second tier's answer (`exact::structured::solve_polished`, held to the generic
+//! path's backward-error bound here and to 50-digit references in `tests/structured_polished.rs`) or,
+//! where that declines, exactly the generic path's answer (single solve); the same values with the reason
+//! counted per tier (batch).
 //!
 //! A non-oscillatory phugoid well apart from the short period is no fallback: the real branch solves it
 //! (`real_phugoid_is_solved_on_the_structured_path`). The reason reported for a point neither branch
@@ -112,11 +114,48 @@ fn real_phugoid_is_solved_on_the_structured_path() {
     assert!(r < 1e-12, "residual {r:e}");
 }
 
+/// The generic path's absolute eigenvalue error bound in units of `eps |A|`, as in
+/// `tests/structured_agreement.rs`.
+const GENERIC_ERROR: f64 = 6.0 * 6.0;
+
+/// The second tier's pairs agree with the generic path's: same kind, each root within `1e-12 |lambda|`
+/// plus the generic path's backward-error bound.
+fn agrees_with_generic(
+    s: &exact::ExactSolution,
+    g: &exact::ExactSolution,
+    d: &Derivatives,
+    why: &str,
+) {
+    let eps_a = f64::EPSILON * system_matrix(d).norm();
+    for (a, b) in [
+        (s.phugoid.roots, g.phugoid.roots),
+        (s.short_period.roots, g.short_period.roots),
+    ] {
+        assert_eq!(
+            a.is_oscillatory(),
+            b.is_oscillatory(),
+            "{why}: {a:?} vs {b:?}"
+        );
+        for (x, y) in a.both().iter().zip(b.both()) {
+            let err = (x - y).norm();
+            assert!(
+                err <= 1e-12 * y.norm() + GENERIC_ERROR * eps_a,
+                "{why}: {x} vs generic {y}"
+            );
+        }
+    }
+}
+
 #[test]
-fn each_reason_is_reported_and_answered_by_the_generic_path() {
+fn each_reason_is_reported_and_answered_by_the_second_tier_or_the_generic_path() {
     for (reason, d, why) in cases() {
         assert_eq!(structured::solve(&d).err(), Some(reason), "{why}");
         match (exact::solve_with_path(&d), exact::solve_generic(&d)) {
+            (Ok((s, Path::Polished(r))), Ok(g)) => {
+                assert_eq!(r, reason, "{why}");
+                assert_eq!(Some(s), structured::solve_polished(&d), "{why}");
+                agrees_with_generic(&s, &g, &d, why);
+            }
             (Ok((s, path)), Ok(g)) => {
                 assert_eq!(path, Path::Fallback(reason), "{why}");
                 assert_eq!(s, g, "{why}: the fallback answer is the generic path's");
@@ -128,7 +167,7 @@ fn each_reason_is_reported_and_answered_by_the_generic_path() {
 }
 
 #[test]
-fn batch_counts_each_reason_and_returns_the_generic_values() {
+fn batch_counts_each_reason_and_returns_the_single_solve_values() {
     let cases = cases();
     let cols: [Vec<f64>; 8] =
         std::array::from_fn(|j| cases.iter().map(|(_, d, _)| d.to_array()[j]).collect());
@@ -143,14 +182,23 @@ fn batch_counts_each_reason_and_returns_the_generic_values() {
         vector: Some(&mut v),
     };
     let stats = batch::exact_phugoid(&view, out, &BatchOptions::single_thread()).unwrap();
-    let mut expected = [0usize; 6];
-    for (reason, _, _) in &cases {
-        expected[usize::from(reason.code() - 1)] += 1;
+    let (mut polished, mut generic) = ([0usize; 6], [0usize; 6]);
+    for (reason, d, _) in &cases {
+        let k = usize::from(reason.code() - 1);
+        match exact::solve_with_path(d) {
+            Ok((_, Path::Polished(_))) => polished[k] += 1,
+            _ => generic[k] += 1,
+        }
     }
-    assert_eq!(stats.fallback_reasons, expected);
-    assert_eq!(stats.fallbacks, n);
+    assert_eq!(stats.polished_reasons, polished);
+    assert_eq!(stats.fallback_reasons, generic);
+    assert_eq!(stats.polished, polished.iter().sum::<usize>());
+    assert_eq!(stats.fallbacks, generic.iter().sum::<usize>());
+    assert_eq!(stats.polished + stats.fallbacks, n);
+    // Both tiers are exercised by these cases.
+    assert!(stats.polished > 0 && stats.fallbacks > 0);
     for (i, (_, d, why)) in cases.iter().enumerate() {
-        match exact::solve_generic(d) {
+        match exact::solve(d) {
             Ok(g) => {
                 let l = g.phugoid.roots.dominant();
                 assert_eq!((re[i], im[i]), (l.re, l.im), "{why}");

@@ -3,7 +3,9 @@
 //! This is the entry point of the sweep engine, the CLI's `batch` command and the Python functions. Points
 //! are independent: the inputs are cut into chunks, chunks run on rayon's pool, and within a chunk the
 //! structured exact solver ([`crate::exact::structured`]) runs as straight-line `f64` code over the chunk
-//! (a loop the compiler can vectorize), then any point it does not cover is solved again by the generic path.
+//! (a loop the compiler can vectorize), then any point it does not cover is solved again by the second tier
+//! ([`crate::exact::structured::solve_polished`]: 4x4 Schur + Bairstow polish, closed-form vectors) and,
+//! where that declines too, by the generic 6x6 path.
 //! Results do not depend on the number of threads or on the chunk size: every point is computed by the same
 //! code from its own inputs.
 //!
@@ -327,16 +329,26 @@ pub struct BatchStats {
     pub points: usize,
     /// Points per [`status`] code (index = code).
     pub by_status: [usize; 5],
-    /// Points the structured solver handed to the generic one (exact methods only), all reasons.
+    /// Points the fast structured kernel declined that the second tier
+    /// ([`crate::exact::structured::solve_polished`]) answered (exact methods only), all reasons.
+    pub polished: usize,
+    /// Second-tier answers per [`Fallback`] reason of the fast kernel (index = code - 1).
+    pub polished_reasons: [usize; 6],
+    /// Points solved by the generic 6x6 path (both structured tiers declined; exact methods only), all
+    /// reasons.
     pub fallbacks: usize,
-    /// Fallbacks per [`Fallback`] reason (index = code - 1).
+    /// Generic fallbacks per [`Fallback`] reason of the fast kernel (index = code - 1).
     pub fallback_reasons: [usize; 6],
 }
 
 impl BatchStats {
     fn merge(mut self, other: Self) -> Self {
         self.points += other.points;
+        self.polished += other.polished;
         self.fallbacks += other.fallbacks;
+        for (a, b) in self.polished_reasons.iter_mut().zip(other.polished_reasons) {
+            *a += b;
+        }
         for (a, b) in self.by_status.iter_mut().zip(other.by_status) {
             *a += b;
         }
@@ -355,6 +367,15 @@ impl BatchStats {
         }
     }
 
+    /// Fraction of points the fast kernel declined that the second tier answered.
+    pub fn polished_rate(&self) -> f64 {
+        if self.points == 0 {
+            0.0
+        } else {
+            self.polished as f64 / self.points as f64
+        }
+    }
+
     fn count_status(&mut self, out: &ModeOutput) {
         for &s in out.status.iter() {
             if let Some(c) = self.by_status.get_mut(usize::from(s)) {
@@ -364,8 +385,9 @@ impl BatchStats {
     }
 }
 
-/// The exact phugoid of every point: structured solver, generic fallback. See the module documentation for
-/// the outputs; `stats.fallbacks` counts the points the generic path solved.
+/// The exact phugoid of every point: structured solver (fast kernel, then the second tier), generic
+/// fallback. See the module documentation for the outputs; `stats.polished` counts the points the second
+/// tier solved, `stats.fallbacks` those the generic path solved.
 ///
 /// Errors only for slices of unequal lengths (naming the slice); per-point problems are statuses.
 pub fn exact_phugoid(
@@ -540,7 +562,8 @@ fn structured_passes_inline(
     }
 }
 
-/// One chunk of [`exact_modes`]: the straight-line structured pass, then the generic path where needed.
+/// One chunk of [`exact_modes`]: the straight-line structured pass, then the second tier and the generic
+/// path where needed.
 // Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
 #[allow(clippy::needless_range_loop)]
 fn exact_chunk(
@@ -551,7 +574,7 @@ fn exact_chunk(
     let n = cols.len();
     let mut reason = vec![0u8; n];
     structured_passes(cols, ph, sp.as_deref_mut(), &mut reason);
-    // Pass 3: the generic path where the structured one did not apply.
+    // Pass 3: the second tier, then the generic path, where the fast kernel did not apply.
     let mut stats = BatchStats {
         points: n,
         ..BatchStats::default()
@@ -568,8 +591,18 @@ fn exact_chunk(
             }
             continue;
         }
+        let k = usize::from(why.code() - 1);
+        if let Some(s) = structured::solve_polished(&d) {
+            stats.polished += 1;
+            stats.polished_reasons[k] += 1;
+            ph.write_mode(i, &s.phugoid);
+            if let Some(sp) = sp.as_deref_mut() {
+                sp.write_mode(i, &s.short_period);
+            }
+            continue;
+        }
         stats.fallbacks += 1;
-        stats.fallback_reasons[usize::from(why.code() - 1)] += 1;
+        stats.fallback_reasons[k] += 1;
         match exact::solve_generic(&d) {
             Ok(s) => {
                 ph.write_mode(i, &s.phugoid);

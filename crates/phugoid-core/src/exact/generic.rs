@@ -18,7 +18,7 @@ use crate::error::{Error, InputError};
 use crate::mode::{ModeSolution, Roots};
 use crate::system::{normalize, system_matrix, Eigenvector};
 use crate::Derivatives;
-use nalgebra::{Matrix6, Schur};
+use nalgebra::{Matrix6, SMatrix, Schur};
 use num_complex::Complex64;
 
 /// Maximum QR sweeps of the Schur decomposition; far above what a 6x6 needs, a bound for pathological input.
@@ -40,21 +40,22 @@ pub fn eigenvalues(d: &Derivatives) -> Result<[Complex64; 6], Error> {
 /// Sweeps of [`balance`] at most (it converges in a few; the bound only guarantees termination).
 const MAX_BALANCE_SWEEPS: usize = 64;
 
-/// Balance `a` in place by a diagonal similarity `D^-1 A D` (Parlett and Reinsch, as LAPACK's `dgebal`
-/// scaling step), `D` made of powers of two so that the scaling is exact and the eigenvalues are unchanged.
+/// Balance `a` (the 6x6 of Eq. 1, or its 4x4 block) in place by a diagonal similarity `D^-1 A D` (Parlett
+/// and Reinsch, as LAPACK's `dgebal` scaling step), `D` made of powers of two so that the scaling is exact
+/// and the eigenvalues are unchanged.
 ///
 /// Why: the Schur decomposition's backward error is about `eps |A|`, and in Eq. (1) `|A|` is set by the unit
 /// entries of the kinematic rows (order 1) while the phugoid eigenvalue is of order 1e-3 or less. Without
 /// balancing that leaves relative errors up to about 1e-10 in the phugoid (checked against 60-digit
 /// eigenvalues in `tests/structured_reference.rs`); balanced, the rows and columns have comparable norms and
 /// the error is near rounding.
-pub fn balance(a: &mut Matrix6<f64>) {
+pub fn balance<const N: usize>(a: &mut SMatrix<f64, N, N>) {
     const RADIX: f64 = 2.0;
     for _ in 0..MAX_BALANCE_SWEEPS {
         let mut converged = true;
-        for i in 0..6 {
+        for i in 0..N {
             let (mut c, mut r) = (0.0, 0.0);
-            for j in (0..6).filter(|&j| j != i) {
+            for j in (0..N).filter(|&j| j != i) {
                 c += a[(j, i)].abs();
                 r += a[(i, j)].abs();
             }
@@ -74,7 +75,7 @@ pub fn balance(a: &mut Matrix6<f64>) {
             }
             if (c + r) / f < 0.95 * total {
                 converged = false;
-                for j in 0..6 {
+                for j in 0..N {
                     a[(i, j)] /= f;
                     a[(j, i)] *= f;
                 }
@@ -90,7 +91,12 @@ pub fn balance(a: &mut Matrix6<f64>) {
 pub fn identify_modes(eigenvalues: &[Complex64; 6]) -> (Roots, Roots) {
     let mut ev = *eigenvalues;
     ev.sort_by(|a, b| a.norm().total_cmp(&b.norm()));
-    let dynamic = [ev[2], ev[3], ev[4], ev[5]];
+    identify_pairs([ev[2], ev[3], ev[4], ev[5]])
+}
+
+/// The four dynamic roots (those of the quartic of the 4x4 block) paired and identified as
+/// [`identify_modes`] does: `(phugoid, short_period)`.
+pub fn identify_pairs(dynamic: [Complex64; 4]) -> (Roots, Roots) {
     let (first, second) = pair_roots(dynamic);
     if first.undamped_frequency() <= second.undamped_frequency() {
         (first, second)

@@ -7,8 +7,16 @@
 //! - [`generic`]: nalgebra's real Schur decomposition and a complex-SVD null vector, making no use of the
 //!   structure; the reference the structured solver is tested against, and its fallback.
 //!
-//! [`solve`] runs the structured solver and falls back to the generic one, so it is never less accurate
-//! than the generic path; [`solve_with_path`] also says which one answered.
+//! [`solve`] runs in three tiers, each only where the one before declines:
+//! 1. the fast structured kernel (straight-line Newton, [`structured::solve`]);
+//! 2. [`structured::solve_polished`]: all four roots of the quartic from the Schur decomposition of the
+//!    balanced 4x4 block, each quadratic factor polished by Bairstow's method on the closed-form quartic
+//!    (quadratically convergent even at a double root, so a nearly critically damped phugoid is solved to
+//!    rounding where the 6x6 Schur leaves about 1e-10), the closed-form eigenvectors; it checks the factors
+//!    multiply back to the quartic and each root's residual is at rounding level, else declines;
+//! 3. the generic 6x6 path.
+//!
+//! So it is never less accurate than the generic path; [`solve_with_path`] also says which tier answered.
 //!
 //! Identification is the same on both paths: two roots at zero are the rigid-body modes (Δξ and Δζ feed
 //! nothing back); of the two remaining pairs the phugoid is the one with the lower undamped natural
@@ -17,7 +25,7 @@
 pub mod generic;
 pub mod structured;
 
-pub use generic::{eigenvalues, identify_modes, null_vector};
+pub use generic::{eigenvalues, identify_modes, identify_pairs, null_vector};
 pub use structured::Fallback;
 
 use crate::error::Error;
@@ -41,9 +49,13 @@ pub struct ExactSolution {
 /// Which solver answered.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Path {
-    /// The structured solver.
+    /// The structured solver (the fast kernel).
     Structured,
-    /// The generic solver, because the structured one did not apply for this reason.
+    /// The second tier ([`structured::solve_polished`]: 4x4 Schur + Bairstow polish + closed-form
+    /// vectors), because the fast kernel did not apply for this reason.
+    Polished(Fallback),
+    /// The generic solver, because the fast kernel did not apply for this reason and the second tier
+    /// declined too.
     Fallback(Fallback),
 }
 
@@ -64,7 +76,10 @@ pub fn solve_with_path(d: &Derivatives) -> Result<(ExactSolution, Path), Error> 
     }
     match structured::solve(d) {
         Ok(solution) => Ok((solution, Path::Structured)),
-        Err(reason) => generic::solve(d).map(|s| (s, Path::Fallback(reason))),
+        Err(reason) => match structured::solve_polished(d) {
+            Some(solution) => Ok((solution, Path::Polished(reason))),
+            None => generic::solve(d).map(|s| (s, Path::Fallback(reason))),
+        },
     }
 }
 

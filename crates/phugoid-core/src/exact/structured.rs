@@ -794,6 +794,196 @@ pub fn solve(d: &Derivatives) -> Result<ExactSolution, Fallback> {
     })
 }
 
+// ---------------------------------------------------------------------------------------------------------
+// Second tier: where the fast kernel declines.
+
+/// Bairstow steps at most on each quadratic factor (from Schur roots correct to about `sqrt(eps)` near a
+/// double root and to rounding elsewhere, quadratic convergence needs two to four).
+pub const BAIRSTOW_ITERATIONS: usize = 12;
+
+/// Maximum QR sweeps of the 4x4 Schur decomposition (a bound for pathological input).
+const MAX_SCHUR_ITERATIONS_4: usize = 1_000;
+
+/// The quadratic factor `lambda^2 + u lambda + v` of the quartic `c`, polished by Bairstow's method: Newton
+/// on `(u, v)` for a zero remainder of `P / (lambda^2 + u lambda + v)`. Converges quadratically whenever the
+/// factor and its cofactor share no root — in particular when the factor's own two roots coincide (a
+/// critically damped mode), where Newton on `P` itself is only linear. `None` when the steps do not shrink
+/// to rounding level (same test as [`polish`]: last step below [`STEP_TOLERANCE`] of the factor's scale and
+/// contracted by [`CONTRACTION`] or at [`NOISE_FLOOR`]) or anything is not finite.
+///
+/// With `P = (lambda^2 + q1 lambda + q0)(lambda^2 + u lambda + v) + r1 lambda + r0` and the cofactor
+/// reduced, `Q = F + s1 lambda + s0`, the Jacobian of the remainder is (from `dP = 0`, reduced mod `F`)
+/// `d(r1, r0)/du = (-(s0 - u s1), v s1)`, `d(r1, r0)/dv = (-s1, -s0)`.
+pub fn bairstow(c: &[f64; 4], mut u: f64, mut v: f64) -> Option<(f64, f64)> {
+    let [c3, c2, c1, c0] = *c;
+    let mut last = f64::INFINITY;
+    let mut before_last = f64::INFINITY;
+    for _ in 0..BAIRSTOW_ITERATIONS {
+        let q1 = c3 - u;
+        let q0 = c2 - u * q1 - v;
+        let r1 = c1 - u * q0 - v * q1;
+        let r0 = c0 - v * q0;
+        let (s1, s0) = (q1 - u, q0 - v);
+        let (j11, j12) = (-(s0 - u * s1), -s1);
+        let (j21, j22) = (v * s1, -s0);
+        let det = j11 * j22 - j12 * j21;
+        let du = -(r1 * j22 - j12 * r0) / det;
+        let dv = -(j11 * r0 - j21 * r1) / det;
+        if !(du.is_finite() && dv.is_finite()) {
+            // A zero remainder already (det = 0 only with a shared root): keep what is there when exact.
+            if r1 == 0.0 && r0 == 0.0 {
+                break;
+            }
+            return None;
+        }
+        u += du;
+        v += dv;
+        // The step relative to the factor's scale: its undamped frequency m for u, m^2 for v.
+        let m2 = v.abs().max(0.25 * u * u);
+        before_last = last;
+        last = (du * du) / m2 + (dv * dv) / (m2 * m2);
+        if last <= (NOISE_FLOOR * NOISE_FLOOR) * 1e-2 {
+            break;
+        }
+    }
+    let small = last <= STEP_TOLERANCE * STEP_TOLERANCE;
+    let contracted = last <= CONTRACTION * CONTRACTION * before_last;
+    let noise = last <= NOISE_FLOOR * NOISE_FLOOR;
+    (u.is_finite() && v.is_finite() && small && (contracted || noise)).then_some((u, v))
+}
+
+/// The roots of `lambda^2 + u lambda + v`, without cancellation: a conjugate pair, or two real roots (the
+/// larger in magnitude from the formula, the other from the product).
+fn factor_roots(u: f64, v: f64) -> Roots {
+    let half = -0.5 * u;
+    let disc = half * half - v;
+    if disc < 0.0 {
+        Roots::Oscillatory(PerTau(Complex64::new(half, (-disc).sqrt())))
+    } else {
+        let big = half + disc.sqrt().copysign(half);
+        let small = if big != 0.0 { v / big } else { 0.0 };
+        Roots::from_pair(big.into(), small.into())
+    }
+}
+
+/// `a b - c d` to about one rounding error (Kahan's algorithm with fused multiply-adds).
+fn difference_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
+    let w = c * d;
+    let e = (-c).mul_add(d, w);
+    let f = a.mul_add(b, -w);
+    f + e
+}
+
+/// `|P(lambda)|` within its rounding bound (`RESIDUAL_BOUND eps sum |c_k| |lambda|^k`).
+fn residual_ok(c: &[f64; 4], l: Complex64) -> bool {
+    let (pr, pi) = horner(c, l.re, l.im);
+    let bound = RESIDUAL_BOUND * f64::EPSILON * horner_scale(c, l.norm());
+    (pr * pr + pi * pi).sqrt() <= bound
+}
+
+/// The four eigenvalues of the 4x4 block `B` in `(v, alpha, q, theta)` of Eq. (1) (the roots of
+/// [`quartic`]), by nalgebra's real Schur decomposition of the balanced block.
+pub fn block_eigenvalues(d: &Derivatives) -> Option<[Complex64; 4]> {
+    #[rustfmt::skip]
+    let mut b = nalgebra::Matrix4::new(
+        d.rx, d.rx_alpha, 0.0,      -d.rg,
+        d.rz, d.rz_alpha, 1.0,      0.0,
+        d.rm, d.rm_alpha, d.rm_q,   0.0,
+        0.0,  0.0,        1.0,      0.0,
+    );
+    super::generic::balance(&mut b);
+    let schur = nalgebra::Schur::try_new(b, f64::EPSILON, MAX_SCHUR_ITERATIONS_4)?;
+    let ev = schur.complex_eigenvalues();
+    Some([ev[0], ev[1], ev[2], ev[3]])
+}
+
+/// The second tier of [`super::solve`], for the airplanes the fast kernel declines: the four roots of the
+/// quartic from the Schur decomposition of the balanced 4x4 block ([`block_eigenvalues`]), paired and
+/// identified as [`super::identify_modes`] does, each pair's quadratic factor polished by [`bairstow`] on
+/// the quartic, the closed-form eigenvectors ([`eigenvector`]).
+///
+/// `None` (then the generic 6x6 path answers) when: the Schur decomposition fails or is not finite; a
+/// factor does not converge; the polished factors do not multiply back to the quartic (to `1e-10` of each
+/// coefficient's scale: both iterations found the same factor, or a different one); a polished root's
+/// residual is above its rounding bound or it moved more than `1e-4` of its size from the Schur root (a
+/// different root); the pairing of the polished roots differs from the factors (the identification would
+/// not be the generic path's); the two modes' undamped frequencies are within `1e-8` of each other (the
+/// identification is decided by rounding there); an eigenvector formula cancels.
+pub fn solve_polished(d: &Derivatives) -> Option<ExactSolution> {
+    let mut c = quartic(d);
+    // c0 = R_g (R_z R_M,alpha - R_M R_z,alpha) with the difference of products formed without cancellation
+    // (Kahan's fused-multiply-add form): a root near zero (statically near-neutral airplanes) is about
+    // -c0 / c1, and the plain difference loses the digits the two products share (about 5e-12 relative
+    // on such a root, 60-digit check in `tests/structured_polished.rs`). `mul_add` is correctly rounded
+    // with or without a hardware FMA, so the result does not depend on the processor.
+    c[3] = d.rg * difference_of_products(d.rz, d.rm_alpha, d.rm, d.rz_alpha);
+    if !c.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let ev = block_eigenvalues(d)?;
+    if !ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        return None;
+    }
+    let (ph0, sp0) = super::generic::identify_pairs(ev);
+    let factor = |r: Roots| {
+        let [a, b] = r.both();
+        (-(a + b).re, (a * b).re)
+    };
+    let (u1, v1) = factor(ph0);
+    let (u2, v2) = factor(sp0);
+    let (u1, v1) = bairstow(&c, u1, v1)?;
+    let (u2, v2) = bairstow(&c, u2, v2)?;
+    // The two factors multiply back to the quartic: (l^2 + u1 l + v1)(l^2 + u2 l + v2).
+    let product = [u1 + u2, v1 + u1 * u2 + v2, u1 * v2 + u2 * v1, v1 * v2];
+    let scales = [
+        u1.abs() + u2.abs(),
+        v1.abs() + (u1 * u2).abs() + v2.abs(),
+        (u1 * v2).abs() + (u2 * v1).abs(),
+        (v1 * v2).abs(),
+    ];
+    for k in 0..4 {
+        if (product[k] - c[k]).abs() > 1e-10 * scales[k] {
+            return None;
+        }
+    }
+    let phugoid = factor_roots(u1, v1);
+    let short_period = factor_roots(u2, v2);
+    let [p1, p2] = phugoid.both();
+    let [s1, s2] = short_period.both();
+    let polished = [p1, p2, s1, s2];
+    let start = [ph0.both(), sp0.both()].concat();
+    for (l, l0) in polished.iter().zip(&start) {
+        let near = (l - l0).norm() <= 1e-4 * l.norm().max(l0.norm());
+        if !(residual_ok(&c, *l) && near) {
+            return None;
+        }
+    }
+    if super::generic::identify_pairs(polished) != (phugoid, short_period) {
+        return None;
+    }
+    let (wp, ws) = (
+        phugoid.undamped_frequency(),
+        short_period.undamped_frequency(),
+    );
+    if (wp - ws).abs() <= 1e-8 * ws {
+        return None;
+    }
+    let ph_vector = eigenvector(d, phugoid.dominant())?;
+    let sp_vector = eigenvector(d, short_period.dominant())?;
+    let zero = Complex64::new(0.0, 0.0);
+    Some(ExactSolution {
+        eigenvalues: [zero, zero, p1, p2, s1, s2],
+        phugoid: ModeSolution {
+            roots: phugoid,
+            eigenvector: Some(ph_vector),
+        },
+        short_period: ModeSolution {
+            roots: short_period,
+            eigenvector: Some(sp_vector),
+        },
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
