@@ -1,7 +1,9 @@
 //! Exact solvers side by side on the same generated airplanes (`phugoid_suite::generate`, seed 2026):
 //! nalgebra's `complex_eigenvalues` (values only, the baseline), the generic path (balanced Schur +
 //! SVD null vectors), faer's `eigen` (values + vectors), the structured solver per airplane, and the
-//! structure-of-arrays batch (single thread, and the default pool).
+//! structure-of-arrays batch (single thread, and the default pool). The `exact_declined` group times, on
+//! the airplanes the fast kernel declines, the second tier (`structured::solve_polished`: 4x4 Schur +
+//! Bairstow + closed-form vectors) against the generic path it spares and nalgebra's values.
 //!
 //! `cargo bench --bench exact` (all groups), `cargo bench --bench exact -- batch_scaling` (one group).
 //! Throughput is reported per airplane; benches/README.md holds the figures.
@@ -171,5 +173,41 @@ fn batch_scaling(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, solvers, batch_scaling);
+/// The airplanes the fast kernel declines: the second tier against the generic path on the same points.
+fn declined(c: &mut Criterion) {
+    let ds: Vec<Derivatives> = airplanes(200_000)
+        .into_iter()
+        .filter(|d| structured::solve(d).is_err())
+        .take(2_000)
+        .collect();
+    let mut g = c.benchmark_group("exact_declined");
+    g.throughput(Throughput::Elements(ds.len() as u64));
+    g.sample_size(10);
+    g.bench_function("nalgebra_complex_eigenvalues", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for d in &ds {
+                acc += system_matrix(black_box(d)).complex_eigenvalues()[0].re;
+            }
+            acc
+        })
+    });
+    g.bench_function("generic_solve", |b| {
+        b.iter(|| {
+            ds.iter()
+                .filter_map(|d| exact::solve_generic(black_box(d)).ok())
+                .count()
+        })
+    });
+    g.bench_function("second_tier_solve_polished", |b| {
+        b.iter(|| {
+            ds.iter()
+                .filter_map(|d| structured::solve_polished(black_box(d)))
+                .count()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, solvers, declined, batch_scaling);
 criterion_main!(benches);

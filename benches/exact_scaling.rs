@@ -129,10 +129,16 @@ fn table(
         t_pool,
     );
     println!(
-        "\nfallback rate {:.4}% ({} of {}), reasons {:?}; statuses {:?}; pool/1-thread speed-up {:.2}x",
+        "\nfast kernel declined {:.4}% ({} of {}); second tier (4x4 Schur + Bairstow) answered {:.4}% ({}), \
+         reasons {:?}; generic fallback {:.4}% ({}), reasons {:?}; statuses {:?}; pool/1-thread speed-up {:.2}x",
+        100.0 * (stats.polished + stats.fallbacks) as f64 / stats.points.max(1) as f64,
+        stats.polished + stats.fallbacks,
+        stats.points,
+        100.0 * stats.polished_rate(),
+        stats.polished,
+        stats.polished_reasons,
         100.0 * stats.fallback_rate(),
         stats.fallbacks,
-        stats.points,
         stats.fallback_reasons,
         stats.by_status,
         t_vectors / t_pool
