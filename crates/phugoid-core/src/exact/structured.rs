@@ -881,6 +881,72 @@ fn residual_ok(c: &[f64; 4], l: Complex64) -> bool {
     (pr * pr + pi * pi).sqrt() <= bound
 }
 
+/// The real roots of the monic cubic `y^3 + b y^2 + c y + d` (one or three), by Cardano's formula without
+/// cancellation or the trigonometric form. A start, not an answer: it is only used through [`bairstow`].
+fn cubic_real_roots(b: f64, c: f64, d: f64) -> ([f64; 3], usize) {
+    let shift = b / 3.0;
+    let p = c - b * shift;
+    let q = (2.0 * shift * shift - c) * shift + d;
+    let disc = 0.25 * q * q + p * p * p / 27.0;
+    if disc > 0.0 || p == 0.0 {
+        let w = -0.5 * q - disc.max(0.0).sqrt().copysign(q);
+        let u = w.cbrt();
+        let t = if u != 0.0 { u - p / (3.0 * u) } else { 0.0 };
+        ([t - shift, 0.0, 0.0], 1)
+    } else {
+        let r = 2.0 * (-p / 3.0).sqrt();
+        let cos3 = (3.0 * q / (p * r)).clamp(-1.0, 1.0);
+        let phi = cos3.acos() / 3.0;
+        let k = 2.0 * std::f64::consts::PI / 3.0;
+        (
+            [
+                r * phi.cos() - shift,
+                r * (phi - k).cos() - shift,
+                r * (phi + k).cos() - shift,
+            ],
+            3,
+        )
+    }
+}
+
+/// Starting roots for the second tier in closed form (no iteration): the quartic split into two real
+/// quadratic factors `(l^2 + p1 l + q1)(l^2 + p2 l + q2)` through a real root `y = q1 + q2` of its
+/// resolvent cubic `y^3 - c2 y^2 + (c3 c1 - 4 c0) y - (c3^2 c0 - 4 c2 c0 + c1^2) = 0` (Ferrari), the root
+/// chosen that makes both factors real. Rounding can make these starts poor (a root near zero, a
+/// near-double root); the polish and its checks decide, and the Schur start is the fallback.
+fn closed_form_roots(c: &[f64; 4]) -> Option<[Complex64; 4]> {
+    let [a, b, cc, d] = *c;
+    let (ys, n) = cubic_real_roots(-b, a * cc - 4.0 * d, 4.0 * b * d - a * a * d - cc * cc);
+    // The resolvent root making both discriminants non-negative (relative to their terms), best first.
+    let mut best: Option<(f64, f64)> = None;
+    for &y in &ys[..n] {
+        let dp = (a * a - 4.0 * (b - y)) / (a * a + 4.0 * (b - y).abs());
+        let dq = (y * y - 4.0 * d) / (y * y + 4.0 * d.abs());
+        let score = dp.min(dq);
+        if score.is_finite() && best.is_none_or(|(s, _)| score > s) {
+            best = Some((score, y));
+        }
+    }
+    let (score, y) = best?;
+    if score < -1e-8 {
+        return None;
+    }
+    let sp = (a * a - 4.0 * (b - y)).max(0.0).sqrt();
+    let sq = (y * y - 4.0 * d).max(0.0).sqrt();
+    let (p1, p2) = (0.5 * (a + sp), 0.5 * (a - sp));
+    let (mut q1, mut q2) = (0.5 * (y + sq), 0.5 * (y - sq));
+    // Match the q's to the p's by the l^1 coefficient, p1 q2 + p2 q1 = c1.
+    if (p1 * q1 + p2 * q2 - cc).abs() < (p1 * q2 + p2 * q1 - cc).abs() {
+        std::mem::swap(&mut q1, &mut q2);
+    }
+    let [r1, r2] = factor_roots(p1, q1).both();
+    let [r3, r4] = factor_roots(p2, q2).both();
+    let r = [r1, r2, r3, r4];
+    r.iter()
+        .all(|z| z.re.is_finite() && z.im.is_finite())
+        .then_some(r)
+}
+
 /// The four eigenvalues of the 4x4 block `B` in `(v, alpha, q, theta)` of Eq. (1) (the roots of
 /// [`quartic`]), by nalgebra's real Schur decomposition of the balanced block.
 pub fn block_eigenvalues(d: &Derivatives) -> Option<[Complex64; 4]> {
@@ -897,33 +963,44 @@ pub fn block_eigenvalues(d: &Derivatives) -> Option<[Complex64; 4]> {
     Some([ev[0], ev[1], ev[2], ev[3]])
 }
 
-/// The second tier of [`super::solve`], for the airplanes the fast kernel declines: the four roots of the
-/// quartic from the Schur decomposition of the balanced 4x4 block ([`block_eigenvalues`]), paired and
-/// identified as [`super::identify_modes`] does, each pair's quadratic factor polished by [`bairstow`] on
-/// the quartic, the closed-form eigenvectors ([`eigenvector`]).
+/// The second tier of [`super::solve`], for the airplanes the fast kernel declines: four starting roots
+/// of the quartic, paired and identified as [`super::identify_modes`] does, each pair's quadratic factor
+/// polished by [`bairstow`] on the quartic, the closed-form eigenvectors ([`eigenvector`]). The starts come
+/// from the quartic in closed form (Ferrari's resolvent cubic, cheap) and, where the polish from those
+/// does not pass its checks, from the Schur decomposition of the balanced 4x4 block
+/// ([`block_eigenvalues`], robust).
 ///
-/// `None` (then the generic 6x6 path answers) when: the Schur decomposition fails or is not finite; a
-/// factor does not converge; the polished factors do not multiply back to the quartic (to `1e-10` of each
-/// coefficient's scale: both iterations found the same factor, or a different one); a polished root's
-/// residual is above its rounding bound or it moved more than `1e-4` of its size from the Schur root (a
-/// different root); the pairing of the polished roots differs from the factors (the identification would
-/// not be the generic path's); the two modes' undamped frequencies are within `1e-8` of each other (the
-/// identification is decided by rounding there); an eigenvector formula cancels.
+/// `None` (then the generic 6x6 path answers) when, from both starts: the Schur decomposition fails or is
+/// not finite; a factor does not converge; the polished factors do not multiply back to the quartic (to
+/// `1e-10` of each coefficient's scale: both iterations found the same factor, or a different one); a
+/// polished root's residual is above its rounding bound or it moved more than `1e-4` of its size from its
+/// start (a different root); the pairing of the polished roots differs from the factors (the
+/// identification would not be the generic path's); the two modes' undamped frequencies are within `1e-8`
+/// of each other (the identification is decided by rounding there); an eigenvector formula cancels.
 pub fn solve_polished(d: &Derivatives) -> Option<ExactSolution> {
     let mut c = quartic(d);
     // c0 = R_g (R_z R_M,alpha - R_M R_z,alpha) with the difference of products formed without cancellation
     // (Kahan's fused-multiply-add form): a root near zero (statically near-neutral airplanes) is about
     // -c0 / c1, and the plain difference loses the digits the two products share (about 5e-12 relative
-    // on such a root, 60-digit check in `tests/structured_polished.rs`). `mul_add` is correctly rounded
+    // on such a root, 50-digit check in `tests/structured_polished.rs`). `mul_add` is correctly rounded
     // with or without a hardware FMA, so the result does not depend on the processor.
     c[3] = d.rg * difference_of_products(d.rz, d.rm_alpha, d.rm, d.rz_alpha);
     if !c.iter().all(|x| x.is_finite()) {
         return None;
     }
+    if let Some(s) = closed_form_roots(&c).and_then(|ev| polish_from(d, &c, ev)) {
+        return Some(s);
+    }
     let ev = block_eigenvalues(d)?;
+    polish_from(d, &c, ev)
+}
+
+/// The second tier from the starting roots `ev` (see [`solve_polished`]).
+fn polish_from(d: &Derivatives, c: &[f64; 4], ev: [Complex64; 4]) -> Option<ExactSolution> {
     if !ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
         return None;
     }
+    let c = *c;
     let (ph0, sp0) = super::generic::identify_pairs(ev);
     let factor = |r: Roots| {
         let [a, b] = r.both();
@@ -1011,6 +1088,47 @@ mod tests {
         // Away from that root the same airplane gives a sound vector.
         let (_, sound) = raw_vector(&d.to_array(), 0.01, 0.02);
         assert!(sound);
+    }
+
+    #[test]
+    fn cubic_real_roots_one_and_three() {
+        // (y - 1)(y - 2)(y - 3) = y^3 - 6 y^2 + 11 y - 6.
+        let (mut r, n) = cubic_real_roots(-6.0, 11.0, -6.0);
+        assert_eq!(n, 3);
+        r.sort_by(f64::total_cmp);
+        for (x, e) in r.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((x - e).abs() < 1e-14, "{r:?}");
+        }
+        // y^3 - 8 = (y - 2)(y^2 + 2 y + 4): one real root.
+        let (r, n) = cubic_real_roots(0.0, 0.0, -8.0);
+        assert_eq!(n, 1);
+        assert!((r[0] - 2.0).abs() < 1e-15, "{r:?}");
+    }
+
+    #[test]
+    fn closed_form_and_schur_starts_polish_to_the_same_factors() {
+        // The paper's airplane and a nearly critically damped phugoid (tests/structured_polished.rs).
+        let critical = Derivatives::from_array([
+            -0.0009613939775402494,
+            -0.0028978459909556765,
+            -7.452040580246903e-05,
+            0.004099321715078992,
+            0.0003771190670847139,
+            -0.05039760829985929,
+            -0.0013663749184466257,
+            -0.054345874897383135,
+        ]);
+        for d in [Derivatives::PAPER, critical] {
+            let c = quartic(&d);
+            let closed = closed_form_roots(&c).and_then(|ev| polish_from(&d, &c, ev));
+            let schur = block_eigenvalues(&d).and_then(|ev| polish_from(&d, &c, ev));
+            let (Some(a), Some(b)) = (closed, schur) else {
+                panic!("both starts should pass: {closed:?} {schur:?}");
+            };
+            for (x, y) in a.eigenvalues.iter().zip(&b.eigenvalues) {
+                assert!((x - y).norm() <= 1e-13 * y.norm(), "{x} vs {y}");
+            }
+        }
     }
 
     #[test]
