@@ -129,7 +129,7 @@ fn table(
         t_pool,
     );
     println!(
-        "\nfast kernel declined {:.4}% ({} of {}); second tier (4x4 Schur + Bairstow) answered {:.4}% ({}), \
+        "\nfast kernel declined {:.4}% ({} of {}); second tier (Bairstow-polished quartic factors) answered {:.4}% ({}), \
          reasons {:?}; generic fallback {:.4}% ({}), reasons {:?}; statuses {:?}; pool/1-thread speed-up {:.2}x",
         100.0 * (stats.polished + stats.fallbacks) as f64 / stats.points.max(1) as f64,
         stats.polished + stats.fallbacks,

@@ -44,8 +44,10 @@
 //! branch does not and its own tests pass.
 //!
 //! # When it does not apply
-//! The solver reports a [`Fallback`] reason (the complex branch's), and [`super::solve`] falls back to the
-//! generic path, whenever neither branch passes. The complex branch fails when: neither start is
+//! The solver reports a [`Fallback`] reason (the complex branch's), and [`super::solve`] hands the airplane
+//! to the second tier, [`solve_polished`] (quartic roots from closed-form or Schur starts, each quadratic
+//! factor polished by Bairstow's method, the same closed-form eigenvectors), and only where that declines
+//! too to the generic path, whenever neither branch passes. The complex branch fails when: neither start is
 //! oscillatory; Newton's last step is above [`STEP_TOLERANCE`] of the root, or did not contract by
 //! [`CONTRACTION`] without being at rounding level, or the residual is above its rounding bound; the
 //! converged phugoid is real; the phugoid's undamped frequency is above [`SEPARATION`] times the short
