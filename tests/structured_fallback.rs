@@ -9,7 +9,9 @@
 //! covers is the complex branch's.
 //!
 //! `Fallback::NotOscillatory` (Newton landing on a real root from a complex start) and
-//! `Fallback::DegenerateVector` are defensive: no generated airplane reaches them, because a phugoid near
+//! `Fallback::DegenerateVector` are defensive here: no generated airplane reaches them in the single
+//! solve (the phugoid-only batch kernel, which skips the short-period polish, does reach `NotOscillatory`:
+//! `tests/structured_polished.rs`), because a phugoid near
 //! critical damping already stops Eq. (34) and the low-frequency quadratic from giving a complex start
 //! (`NoStartingPoint`), and the eigenvector formula only cancels when `R_z = R_M = 0`, where there is no
 //! start either. The cancellation detector itself is tested in `exact::structured`'s unit tests.

@@ -15,6 +15,9 @@
 //! E, _ = mp.eig(A); sorted(E, key=abs)[2:]
 //! ```
 //!
+//! `Fallback::NotOscillatory` occurs only in the phugoid-only batch kernel (a generated airplane, its own
+//! test); `NonFinite` and `DegenerateVector` are declined by the second tier too and go to the generic path.
+//!
 //! The first case is the nearly critically damped phugoid of the issue-5 follow-up: the fast kernel
 //! declines it (`NoConvergence`: Newton on the quartic is only linear at a near-double root) and the
 //! generic Schur of the 6x6 gives `-0.000450772711001365 + 7.093276744064551e-06 i`, 1.45e-10 relative
@@ -340,4 +343,54 @@ fn batch_counts_the_second_tier_and_matches_the_single_solve() {
     let (stats2, re2, im2, st2, v2, sre2, sim2) = run(2, 3);
     assert_eq!(stats2, stats);
     assert_eq!((re2, im2, st2, v2, sre2, sim2), (re, im, st, v, sre, sim));
+}
+
+#[test]
+fn not_oscillatory_in_the_phugoid_only_batch_is_answered_by_the_second_tier() {
+    // Generated airplane (seed 2026): the phugoid-only batch kernel (short period not polished) lands on
+    // a real root from a complex start (`NotOscillatory`); the phugoid is a real pair, one root divergent.
+    // 50-digit mpmath (as in the module docs): 0.011054157415544389854, -0.013370596634785859553,
+    // -0.024070584547713697707 +- 0.028997610805145656455 i.
+    let x = [
+        -0.0011657849699911375,
+        -0.005545875906364892,
+        -0.001493562925341335,
+        0.004213322784175984,
+        0.000591263141719006,
+        -0.03654086422853592,
+        -0.0008572960804302312,
+        -0.012750959116141809,
+    ];
+    let reference = [
+        (0.011054157415544389854, 0.0),
+        (-0.013370596634785859553, 0.0),
+        (-0.024070584547713697707, 0.028997610805145656455),
+    ];
+    let cols: [Vec<f64>; 8] = std::array::from_fn(|j| vec![x[j]]);
+    let view = DerivativeColumns::new(std::array::from_fn(|j| &cols[j][..])).unwrap();
+    let (mut re, mut im, mut st) = (vec![0.0], vec![0.0], vec![9u8]);
+    let out = ModeOutput {
+        re: &mut re,
+        im: &mut im,
+        status: &mut st,
+        vector: None,
+    };
+    let stats = batch::exact_phugoid(&view, out, &BatchOptions::single_thread()).unwrap();
+    let mut expected = [0usize; 6];
+    expected[usize::from(Fallback::NotOscillatory.code() - 1)] = 1;
+    assert_eq!(stats.polished_reasons, expected);
+    assert_eq!(stats.fallbacks, 0);
+    assert_eq!(st[0], status::REAL);
+    assert_eq!(im[0], 0.0);
+    assert!(
+        (re[0] - reference[0].0).abs() <= RELATIVE * reference[0].0.abs(),
+        "{}",
+        re[0]
+    );
+    // The single solve (short period polished) declines it for its own reason; the second tier answers.
+    let d = Derivatives::from_array(x);
+    let (s, path) = exact::solve_with_path(&d).unwrap();
+    assert!(matches!(path, Path::Polished(_)), "{path:?}");
+    check_roots(&s.phugoid.roots, &reference, "not oscillatory");
+    check_roots(&s.short_period.roots, &reference, "not oscillatory");
 }
