@@ -810,8 +810,8 @@ const MAX_SCHUR_ITERATIONS_4: usize = 1_000;
 /// on `(u, v)` for a zero remainder of `P / (lambda^2 + u lambda + v)`. Converges quadratically whenever the
 /// factor and its cofactor share no root — in particular when the factor's own two roots coincide (a
 /// critically damped mode), where Newton on `P` itself is only linear. `None` when the steps do not shrink
-/// to rounding level (same test as [`polish`]: last step below [`STEP_TOLERANCE`] of the factor's scale and
-/// contracted by [`CONTRACTION`] or at [`NOISE_FLOOR`]) or anything is not finite.
+/// to rounding level (the test of the fast kernel's Newton polish: last step below [`STEP_TOLERANCE`] of
+/// the factor's scale and contracted by [`CONTRACTION`] or at [`NOISE_FLOOR`]) or anything is not finite.
 ///
 /// With `P = (lambda^2 + q1 lambda + q0)(lambda^2 + u lambda + v) + r1 lambda + r0` and the cofactor
 /// reduced, `Q = F + s1 lambda + s0`, the Jacobian of the remainder is (from `dP = 0`, reduced mod `F`)
