@@ -778,7 +778,16 @@ pub fn approx_phugoid(
                 o.write_nan(i, status::INVALID_INPUT);
                 continue;
             }
-            match approx::estimate(method, &model) {
+            // Without a vector output the eigenvector is not built: it is most of an approximation's cost.
+            let result = if o.vector.is_some() {
+                approx::estimate(method, &model)
+            } else {
+                approx::estimate_roots(method, &model).map(|roots| ModeSolution {
+                    roots,
+                    eigenvector: None,
+                })
+            };
+            match result {
                 Ok(m) => o.write_mode(i, &m),
                 Err(_) => o.write_nan(i, status::NOT_APPLICABLE),
             }
