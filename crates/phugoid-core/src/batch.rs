@@ -122,8 +122,13 @@ impl<'a> DerivativeColumns<'a> {
                 ));
             }
         }
+        Ok(Self::from_columns(columns))
+    }
+
+    /// The columns as they are (no check): the one place the field order of [`Derivatives::NAMES`] is spelled.
+    fn from_columns(columns: [&'a [f64]; 8]) -> Self {
         let [rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = columns;
-        Ok(Self {
+        Self {
             rx,
             rz,
             rm,
@@ -132,7 +137,7 @@ impl<'a> DerivativeColumns<'a> {
             rz_alpha,
             rm_alpha,
             rm_q,
-        })
+        }
     }
 
     /// The columns in the order of [`Derivatives::NAMES`].
@@ -184,18 +189,7 @@ impl<'a> DerivativeColumns<'a> {
     }
 
     fn range(&self, start: usize, end: usize) -> Self {
-        let c = self.columns().map(|c| &c[start..end]);
-        let [rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = c;
-        Self {
-            rx,
-            rz,
-            rm,
-            rg,
-            rx_alpha,
-            rz_alpha,
-            rm_alpha,
-            rm_q,
-        }
+        Self::from_columns(self.columns().map(|c| &c[start..end]))
     }
 }
 
