@@ -189,7 +189,11 @@ pub fn six_eigenvalues(d: &Derivatives) -> Result<[Complex64; 6], Error> {
         };
         [zero, zero, ph, ph.conj(), s1, s2]
     } else {
-        exact::eigenvalues(d)?
+        // The second tier (Bairstow-polished quartic roots), as `exact::solve` does, then the generic Schur.
+        match exact::structured::solve_polished(d) {
+            Some(solution) => solution.eigenvalues,
+            None => exact::eigenvalues(d)?,
+        }
     };
     if ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
         Ok(ev)
