@@ -83,5 +83,32 @@ def airplanes() -> dict[str, np.ndarray]:
     return generated_airplanes(5000)
 
 
+# A dimensional case file with a drag polar (trimmed), an altitude and an offset thrust, shared by the
+# case-file and CLI-parity tests.
+POLAR_ALTITUDE_THRUST_TOML = """
+[aircraft]
+weight = 12455.0
+wing_area = 17.187
+chord = 1.7087
+iyy = 4067.45
+[condition]
+airspeed = 54.864
+altitude = 1000
+[aero]
+cd0 = 0.025
+oswald = 0.8
+aspect_ratio = 6.1
+cl_alpha = 4.4
+cm_alpha = -0.68
+cm_q = -9.95
+[thrust]
+thrust = 1200.0
+dthrust_dv = -5.0
+angle = 0.02
+x_offset = 0.0
+z_offset = 0.1
+"""
+
+
 def pytest_report_header(config: pytest.Config) -> str:
     return f"phugoid {phugoid.__version__} from {phugoid.__file__}"

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import phugoid
-from conftest import PAPER, PAPER_CD_OVER_CL
+from conftest import PAPER, PAPER_CD_OVER_CL, POLAR_ALTITUDE_THRUST_TOML
 
 DIMENSIONAL_TOML = """
 # The Mechanics of Flight airplane (SI)
@@ -140,29 +140,7 @@ def test_from_toml_derivatives_polar_altitude_thrust(tmp_path: Path) -> None:
     text += f"cd_over_cl = {PAPER_CD_OVER_CL}\nairspeed = 54.864\nchord = 1.709\n"
     case = phugoid.Case.from_toml(write(tmp_path, text))
     assert case == phugoid.Case.paper()
-    polar = """
-[aircraft]
-weight = 12455.0
-wing_area = 17.187
-chord = 1.7087
-iyy = 4067.45
-[condition]
-airspeed = 54.864
-altitude = 1000
-[aero]
-cd0 = 0.025
-oswald = 0.8
-aspect_ratio = 6.1
-cl_alpha = 4.4
-cm_alpha = -0.68
-cm_q = -9.95
-[thrust]
-thrust = 1200.0
-dthrust_dv = -5.0
-angle = 0.02
-x_offset = 0.0
-z_offset = 0.1
-"""
+    polar = POLAR_ALTITUDE_THRUST_TOML
     case = phugoid.Case.from_toml(write(tmp_path, polar))
     kw = case.inputs
     assert kw["thrust_angle"] == 0.02 and kw["thrust_z_offset"] == 0.1 and kw["altitude"] == 1000.0

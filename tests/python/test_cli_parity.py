@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 import phugoid
+from conftest import POLAR_ALTITUDE_THRUST_TOML
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -29,29 +30,7 @@ def cli() -> Path | None:
 
 
 CASES = {
-    "polar_altitude_thrust.toml": """
-[aircraft]
-weight = 12455.0
-wing_area = 17.187
-chord = 1.7087
-iyy = 4067.45
-[condition]
-airspeed = 54.864
-altitude = 1000
-[aero]
-cd0 = 0.025
-oswald = 0.8
-aspect_ratio = 6.1
-cl_alpha = 4.4
-cm_alpha = -0.68
-cm_q = -9.95
-[thrust]
-thrust = 1200.0
-dthrust_dv = -5.0
-angle = 0.02
-x_offset = 0.0
-z_offset = 0.1
-""",
+    "polar_altitude_thrust.toml": POLAR_ALTITUDE_THRUST_TOML,
     "derivatives.toml": """
 [derivatives]
 rx = -0.00071
