@@ -211,6 +211,32 @@ fn run_batch(
     })
 }
 
+/// The array functions' common path: read the inputs (with the GIL), then broadcast, convert and run the
+/// batch with the GIL released, on a pool capped at `threads`. Returns the broadcast shape and the results.
+fn detached_batch(
+    py: Python<'_>,
+    inputs: &Bound<'_, PyDict>,
+    method: Method,
+    mode: ExactMode,
+    vectors: bool,
+    per_second: bool,
+    threads: Option<usize>,
+) -> PyResult<(Vec<usize>, Batch)> {
+    let pool = parallel::array_pool(threads).map_err(PyValueError::new_err)?;
+    let (names, arrays) = read_inputs(inputs)?;
+    let views = views(&arrays);
+    py.detach(move || -> PyResult<_> {
+        let inputs = Inputs::new(names, views)?;
+        let form = Form::of(&inputs)?;
+        check_per_second(&form, per_second)?;
+        let serial = threads == Some(1);
+        let b = parallel::install(&pool, || {
+            run_batch(&inputs, &form, method, mode, vectors, per_second, serial)
+        })?;
+        Ok((inputs.shape, b))
+    })
+}
+
 type Eigenvalues<'py> = (
     Bound<'py, PyArrayDyn<Complex64>>,
     Bound<'py, PyArrayDyn<u8>>,
@@ -229,27 +255,15 @@ fn eigenvalues<'py>(
     let method: Method = method
         .parse()
         .map_err(|e: phugoid_core::approx::UnknownMethod| PyValueError::new_err(e.to_string()))?;
-    let pool = parallel::array_pool(threads).map_err(PyValueError::new_err)?;
-    let (names, arrays) = read_inputs(inputs)?;
-    let views = views(&arrays);
-    let (shape, b) = py.detach(move || -> PyResult<_> {
-        let inputs = Inputs::new(names, views)?;
-        let form = Form::of(&inputs)?;
-        check_per_second(&form, per_second)?;
-        let serial = threads == Some(1);
-        let b = parallel::install(&pool, || {
-            run_batch(
-                &inputs,
-                &form,
-                method,
-                ExactMode::Phugoid,
-                false,
-                per_second,
-                serial,
-            )
-        })?;
-        Ok((inputs.shape, b))
-    })?;
+    let (shape, b) = detached_batch(
+        py,
+        inputs,
+        method,
+        ExactMode::Phugoid,
+        false,
+        per_second,
+        threads,
+    )?;
     Ok((output(py, b.ev, &shape)?, output(py, b.status, &shape)?))
 }
 
@@ -278,27 +292,7 @@ fn exact_arrays<'py>(
             )))
         }
     };
-    let pool = parallel::array_pool(threads).map_err(PyValueError::new_err)?;
-    let (names, arrays) = read_inputs(inputs)?;
-    let views = views(&arrays);
-    let (shape, b) = py.detach(move || -> PyResult<_> {
-        let inputs = Inputs::new(names, views)?;
-        let form = Form::of(&inputs)?;
-        check_per_second(&form, per_second)?;
-        let serial = threads == Some(1);
-        let b = parallel::install(&pool, || {
-            run_batch(
-                &inputs,
-                &form,
-                Method::Exact,
-                which,
-                true,
-                per_second,
-                serial,
-            )
-        })?;
-        Ok((inputs.shape, b))
-    })?;
+    let (shape, b) = detached_batch(py, inputs, Method::Exact, which, true, per_second, threads)?;
     let mut vshape = shape.clone();
     vshape.push(6);
     Ok((
