@@ -772,18 +772,23 @@ pub fn solve(d: &Derivatives) -> Result<ExactSolution, Fallback> {
     } else {
         Roots::from_pair(k.ph_re.into(), k.ph_re2.into())
     };
-    let ph = phugoid.dominant();
     let short_period = if k.sp_im > 0.0 {
         Roots::Oscillatory(PerTau(Complex64::new(k.sp_re, k.sp_im)))
     } else {
         Roots::from_pair(k.sp_re.into(), k.sp_re2.into())
     };
-    let ph_vector = eigenvector(d, ph).ok_or(Fallback::DegenerateVector)?;
-    let sp_vector = eigenvector(d, short_period.dominant()).ok_or(Fallback::DegenerateVector)?;
+    assemble(d, phugoid, short_period).ok_or(Fallback::DegenerateVector)
+}
+
+/// The solution from the two identified pairs: the rigid pair as exact zeros and the closed-form
+/// eigenvector of each pair's dominant root; `None` where an eigenvector formula cancels.
+fn assemble(d: &Derivatives, phugoid: Roots, short_period: Roots) -> Option<ExactSolution> {
+    let ph_vector = eigenvector(d, phugoid.dominant())?;
+    let sp_vector = eigenvector(d, short_period.dominant())?;
     let [p1, p2] = phugoid.both();
     let [s1, s2] = short_period.both();
     let zero = Complex64::new(0.0, 0.0);
-    Ok(ExactSolution {
+    Some(ExactSolution {
         eigenvalues: [zero, zero, p1, p2, s1, s2],
         phugoid: ModeSolution {
             roots: phugoid,
@@ -1047,20 +1052,7 @@ fn polish_from(d: &Derivatives, c: &[f64; 4], ev: [Complex64; 4]) -> Option<Exac
     if (wp - ws).abs() <= 1e-8 * ws {
         return None;
     }
-    let ph_vector = eigenvector(d, phugoid.dominant())?;
-    let sp_vector = eigenvector(d, short_period.dominant())?;
-    let zero = Complex64::new(0.0, 0.0);
-    Some(ExactSolution {
-        eigenvalues: [zero, zero, p1, p2, s1, s2],
-        phugoid: ModeSolution {
-            roots: phugoid,
-            eigenvector: Some(ph_vector),
-        },
-        short_period: ModeSolution {
-            roots: short_period,
-            eigenvector: Some(sp_vector),
-        },
-    })
+    assemble(d, phugoid, short_period)
 }
 
 #[cfg(test)]
