@@ -578,30 +578,23 @@ pub fn run(args: Args, matches: &ArgMatches) -> Result<(), UserError> {
     });
     let mut failures = Vec::new();
     let mut failure_count = 0;
+    let mut write = |w: &mut dyn Write| {
+        stream(
+            w,
+            &sweep,
+            args.format,
+            progress.as_ref(),
+            &mut curves,
+            &mut failures,
+            &mut failure_count,
+        )
+    };
     match &output {
-        Some(path) => crate::output::write_atomically(path, |w| {
-            stream(
-                w,
-                &sweep,
-                args.format,
-                progress.as_ref(),
-                &mut curves,
-                &mut failures,
-                &mut failure_count,
-            )
-        })?,
+        Some(path) => crate::output::write_atomically(path, write)?,
         None => {
             let stdout = std::io::stdout();
             let mut w = std::io::BufWriter::new(stdout.lock());
-            stream(
-                &mut w,
-                &sweep,
-                args.format,
-                progress.as_ref(),
-                &mut curves,
-                &mut failures,
-                &mut failure_count,
-            )?;
+            write(&mut w)?;
             w.flush()?;
         }
     }
