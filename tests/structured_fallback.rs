@@ -4,17 +4,16 @@
 //! where that declines, exactly the generic path's answer (single solve); the same values with the reason
 //! counted per tier (batch).
 //!
-//! A non-oscillatory phugoid well apart from the short period is no fallback: the real branch solves it
-//! (`real_phugoid_is_solved_on_the_structured_path`). The reason reported for a point neither branch
-//! covers is the complex branch's.
+//! A non-oscillatory phugoid well apart from the short period is no fallback
+//! (`real_phugoid_is_solved_on_the_structured_path`), nor are four real roots, modes of close frequency
+//! or a near-double root (the kernel's Bairstow iteration on quadratic factors covers them; 50-digit
+//! checks in `tests/structured_polished.rs`).
 //!
-//! `Fallback::NotOscillatory` (Newton landing on a real root from a complex start) and
-//! `Fallback::DegenerateVector` are defensive here: no generated airplane reaches them in the single
-//! solve (the phugoid-only batch kernel, which skips the short-period polish, does reach `NotOscillatory`:
-//! `tests/structured_polished.rs`), because a phugoid near
-//! critical damping already stops Eq. (34) and the low-frequency quadratic from giving a complex start
-//! (`NoStartingPoint`), and the eigenvector formula only cancels when `R_z = R_M = 0`, where there is no
-//! start either. The cancellation detector itself is tested in `exact::structured`'s unit tests.
+//! `Fallback::RootsClose` (the two factors' undamped frequencies equal to rounding, or the factors not
+//! multiplying back to the quartic) and `Fallback::DegenerateVector` are defensive here: no generated
+//! airplane reaches them, and the constructions tried (two pairs of equal modulus) stop the iteration
+//! first (`NoConvergence`). The eigenvector cancellation detector is tested in `exact::structured`'s unit
+//! tests and in `tests/structured_polished.rs`.
 
 use phugoid_core::batch::{self, status, BatchOptions, DerivativeColumns, ModeOutput};
 use phugoid_core::exact::{self, structured, Fallback, Path};
@@ -25,52 +24,62 @@ fn d(a: [f64; 8]) -> Derivatives {
     Derivatives::from_array(a)
 }
 
-/// Cases found among generated airplanes (inputs only; the expected outputs are the generic path's).
+/// `P = (l^2 + a l + w2)(l^2 + b l + w2)`: two pairs of the same undamped frequency, with
+/// `R_x = R_x,alpha = 0` and `R_g = 1` (then `c3 = -(R_z,alpha + R_M,q)`, `c2 = R_z,alpha R_M,q -
+/// R_M,alpha`, `c1 = R_M`, `c0 = R_z R_M,alpha - R_M R_z,alpha`).
+fn equal_frequencies(a: f64, b: f64, w2: f64) -> Derivatives {
+    let (c3, c2, c1, c0) = (a + b, 2.0 * w2 + a * b, w2 * (a + b), w2 * w2);
+    let rza = -c3 / 3.0;
+    let rmq = -c3 - rza;
+    let rma = rza * rmq - c2;
+    d([0.0, (c0 + c1 * rza) / rma, c1, 1.0, 0.0, rza, rma, rmq])
+}
+
+/// Cases constructed or found among generated airplanes (inputs only; the expected outputs are the
+/// generic path's).
 fn cases() -> Vec<(Fallback, Derivatives, &'static str)> {
     vec![
         (
             Fallback::NoStartingPoint,
-            d([
-                -0.0013508151877144664,
-                -0.010007676485737861,
-                5.480298247400379e-5,
-                0.004995476213442876,
-                0.0023518329787548774,
-                -0.02413097060045104,
-                0.0002047198647016225,
-                -0.03981780927183769,
-            ]),
-            "statically unstable, four real roots: no complex start, and the real phugoid pair is not \
-             separated from the real short-period roots by the factor 0.3",
+            {
+                let (rza, rmq) = (-0.2, -0.4);
+                d([0.0, 0.01, 0.05, 1.0, 0.0, rza, rza * rmq, rmq])
+            },
+            "c2 = R_z,alpha R_M,q - R_M,alpha = 0: no low-frequency quadratic to start from",
         ),
         (
             Fallback::NoConvergence,
             d([
-                -0.0006169095111276569,
-                -0.010962491790705782,
-                -0.001492315422235237,
-                0.0010785499158452849,
-                0.00039198262729093293,
-                -0.08807532644536478,
-                -0.0008107602842475602,
-                -0.012198402150833555,
+                -0.0019759150846905007,
+                -0.015460432015264303,
+                3.551470831746039e-5,
+                0.007726309663883584,
+                0.0048943492993915,
+                -0.03094730788310878,
+                0.0004480596058840366,
+                -0.06362858355785893,
             ]),
-            "oscillatory start, but four real roots (large R_M): Newton cannot settle, and the real \
-             phugoid pair is not separated from the short period",
+            "statically unstable: oscillatory phugoid among three small roots, the low-frequency \
+             quadratic no start for Bairstow's iteration",
         ),
         (
-            Fallback::RootsClose,
+            Fallback::NoConvergence,
+            equal_frequencies(0.1, 1.0, 0.09),
+            "two pairs of the same undamped frequency (second tier declines too)",
+        ),
+        (
+            Fallback::NotOscillatory,
             d([
-                -0.00010139529033903304,
-                -0.0014371671407115382,
+                -0.00012439817490866346,
+                -0.0014361874854320277,
                 0.0,
-                0.0007185835703557691,
-                0.00047020867178984745,
-                -0.0039015647058918516,
-                2.513813293696877e-5,
-                -0.00341174507164494,
+                0.0007180937427160139,
+                0.00037164081936523924,
+                -0.012368533931362398,
+                -2.3150957925362178e-7,
+                -0.017606551755907786,
             ]),
-            "statically unstable: one short-period root near zero, frequencies within 0.3",
+            "four real roots, one phugoid root within 1e-3 of the short-period frequency of zero",
         ),
         (
             Fallback::NonFinite,
@@ -83,13 +92,13 @@ fn cases() -> Vec<(Fallback, Derivatives, &'static str)> {
             "finite derivatives whose products overflow",
         ),
         (
-            Fallback::NoStartingPoint,
+            Fallback::NotOscillatory,
             {
                 let mut p = Derivatives::PAPER;
                 p.rz = 0.0;
                 p
             },
-            "R_z = 0: Eq. (34) divides by it, and the quadratic has c0 = 0",
+            "R_z = 0: a real phugoid root near zero (second tier declines too)",
         ),
     ]
 }

@@ -1,7 +1,10 @@
-//! The second tier of the exact solver (`exact::structured::solve_polished`: Schur of the balanced 4x4
-//! block, Bairstow polish of each quadratic factor on the closed-form quartic, closed-form eigenvectors)
-//! on the airplanes the fast kernel declines, one or more per reason, against independent 50-digit
-//! eigenvalues of the 6x6 matrix of Eq. (1).
+//! Hard airplanes for the exact solver (near-double roots, roots near zero, four real roots, modes of
+//! close frequency, statically unstable designs), each answered by the tier the test names: the fast
+//! kernel (`exact::structured::solve`: Bairstow on the quartic from the low-frequency quadratic) or the
+//! second tier (`exact::structured::solve_polished`: closed-form or 4x4-Schur starts, Bairstow polish of
+//! each quadratic factor), against independent 50-digit eigenvalues of the 6x6 matrix of Eq. (1). Most
+//! of these were declined by the earlier kernel (Newton on one root from Eq. 34); the cases the current
+//! kernel declines are answered by the second tier.
 //!
 //! Provenance of the references: mpmath 1.3.0, `mp.mp.dps = 50`, `mp.eig(A)` of the 6x6 matrix of Eq. (1)
 //! built from the exact binary values of the doubles below (`mp.mpf(float(x))`), the two roots of smallest
@@ -15,13 +18,10 @@
 //! E, _ = mp.eig(A); sorted(E, key=abs)[2:]
 //! ```
 //!
-//! `Fallback::NotOscillatory` occurs only in the phugoid-only batch kernel (a generated airplane, its own
-//! test); `NonFinite` and `DegenerateVector` are declined by the second tier too and go to the generic path.
-//!
-//! The first case is the nearly critically damped phugoid of the issue-5 follow-up: the fast kernel
-//! declines it (`NoConvergence`: Newton on the quartic is only linear at a near-double root) and the
-//! generic Schur of the 6x6 gives `-0.000450772711001365 + 7.093276744064551e-06 i`, 1.45e-10 relative
-//! from the reference; the second tier must be within 1e-12.
+//! The first case is the nearly critically damped phugoid of the issue-5 follow-up: the generic Schur of
+//! the 6x6 gives `-0.000450772711001365 + 7.093276744064551e-06 i`, 1.45e-10 relative from the reference;
+//! Bairstow's iteration on the quadratic factor converges quadratically at a near-double root (Newton on
+//! the quartic only linearly), so the kernel answers it within 1e-12.
 
 // The references keep mpmath's 20 printed digits (more than a double holds) as their provenance.
 #![allow(clippy::excessive_precision)]
@@ -36,7 +36,8 @@ const RELATIVE: f64 = 1e-12;
 
 struct Case {
     why: &'static str,
-    reason: Fallback,
+    /// The tier that answers (`exact::solve_with_path`).
+    path: Path,
     x: [f64; 8],
     /// The four dynamic eigenvalues, 50-digit mpmath rounded to 20 digits: `(re, im)` with `im >= 0` for
     /// a conjugate pair (written once), real roots with `im = 0`.
@@ -47,7 +48,7 @@ fn cases() -> Vec<Case> {
     vec![
         Case {
             why: "nearly critically damped phugoid (near-double root)",
-            reason: Fallback::NoConvergence,
+            path: Path::Structured,
             x: [
                 -0.0009613939775402494,
                 -0.0028978459909556765,
@@ -65,7 +66,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             why: "real phugoid with a root near zero (generic path off by 9e-4 relative on it)",
-            reason: Fallback::NoConvergence,
+            path: Path::Polished(Fallback::NotOscillatory),
             x: [
                 -0.0007098344523693412,
                 -0.00319978811926733,
@@ -84,7 +85,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             why: "statically unstable, four real roots",
-            reason: Fallback::NoStartingPoint,
+            path: Path::Structured,
             x: [
                 -0.0013508151877144664,
                 -0.010007676485737861,
@@ -104,7 +105,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             why: "oscillatory phugoid, real short period with a divergent root, no start",
-            reason: Fallback::NoStartingPoint,
+            path: Path::Polished(Fallback::NoConvergence),
             x: [
                 -0.0019759150846905007,
                 -0.015460432015264303,
@@ -123,7 +124,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             why: "oscillatory start, four real roots (large R_M)",
-            reason: Fallback::NoConvergence,
+            path: Path::Structured,
             x: [
                 -0.0006169095111276569,
                 -0.010962491790705782,
@@ -143,7 +144,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             why: "statically unstable, a short-period root near zero, frequencies within 0.3",
-            reason: Fallback::RootsClose,
+            path: Path::Structured,
             x: [
                 -0.00010139529033903304,
                 -0.0014371671407115382,
@@ -162,7 +163,7 @@ fn cases() -> Vec<Case> {
         },
         Case {
             why: "oscillatory phugoid within 0.3 of a real short period",
-            reason: Fallback::RootsClose,
+            path: Path::Structured,
             x: [
                 -0.0008838803975108282,
                 -0.009231023186814914,
@@ -177,6 +178,46 @@ fn cases() -> Vec<Case> {
                 (-0.0020161563121318805752, 0.0072373668053264060176),
                 (0.010081314711959536679, 0.0),
                 (-0.042689783350519112278, 0.0),
+            ],
+        },
+        Case {
+            why: "real phugoid (one root divergent) beside an oscillatory short period",
+            path: Path::Structured,
+            x: [
+                -0.0011657849699911375,
+                -0.005545875906364892,
+                -0.001493562925341335,
+                0.004213322784175984,
+                0.000591263141719006,
+                -0.03654086422853592,
+                -0.0008572960804302312,
+                -0.012750959116141809,
+            ],
+            reference: &[
+                (0.011054157415544389854, 0.0),
+                (-0.013370596634785859553, 0.0),
+                (-0.024070584547713697707, 0.028997610805145656455),
+            ],
+        },
+        Case {
+            why:
+                "four real roots, a phugoid root within 1e-3 of the short-period frequency of zero",
+            path: Path::Polished(Fallback::NotOscillatory),
+            x: [
+                -0.00012439817490866346,
+                -0.0014361874854320277,
+                0.0,
+                0.0007180937427160139,
+                0.00037164081936523924,
+                -0.012368533931362398,
+                -2.3150957925362178e-7,
+                -0.017606551755907786,
+            ],
+            reference: &[
+                (-6.8214507764959674269e-6, 0.0),
+                (-0.00016112313622040087239, 0.0),
+                (-0.012369451916630793898, 0.0),
+                (-0.017562087358551156469, 0.0),
             ],
         },
     ]
@@ -200,13 +241,19 @@ fn check_roots(roots: &Roots, reference: &[(f64, f64)], why: &str) {
 }
 
 #[test]
-fn second_tier_answers_each_declined_case_to_1e_12_of_50_digit_eigenvalues() {
+fn each_case_is_answered_by_its_tier_to_1e_12_of_50_digit_eigenvalues() {
     for c in cases() {
         let d = Derivatives::from_array(c.x);
-        assert_eq!(structured::solve(&d).err(), Some(c.reason), "{}", c.why);
         let (s, path) = exact::solve_with_path(&d).unwrap();
-        assert_eq!(path, Path::Polished(c.reason), "{}", c.why);
-        assert_eq!(Some(s), structured::solve_polished(&d), "{}", c.why);
+        assert_eq!(path, c.path, "{}", c.why);
+        match path {
+            Path::Structured => assert_eq!(Ok(s), structured::solve(&d), "{}", c.why),
+            Path::Polished(reason) => {
+                assert_eq!(structured::solve(&d).err(), Some(reason), "{}", c.why);
+                assert_eq!(Some(s), structured::solve_polished(&d), "{}", c.why);
+            }
+            Path::Fallback(_) => panic!("{}: no case here needs the generic path", c.why),
+        }
         check_roots(&s.phugoid.roots, c.reference, c.why);
         check_roots(&s.short_period.roots, c.reference, c.why);
         // The same identification as the generic path (the pair of lower undamped frequency).
@@ -246,9 +293,9 @@ fn near_critical_phugoid_beats_the_generic_path() {
         (s - reference).norm() / reference.norm(),
         (g - reference).norm() / reference.norm(),
     );
-    assert!(es <= RELATIVE, "second tier {es:e}");
-    // The generic path's error on this case (1.45e-10 relative): the reason for the second tier.
-    assert!(eg > 100.0 * es, "generic {eg:e} vs second tier {es:e}");
+    assert!(es <= RELATIVE, "structured {es:e}");
+    // The generic path's error on this case (1.45e-10 relative): why the structured solver exists.
+    assert!(eg > 100.0 * es, "generic {eg:e} vs structured {es:e}");
 }
 
 #[test]
@@ -315,13 +362,19 @@ fn batch_counts_the_second_tier_and_matches_the_single_solve() {
         (stats, re, im, st, v, sre, sim)
     };
     let (stats, re, im, st, v, sre, sim) = run(1, 4096);
-    assert_eq!(stats.polished, n);
-    assert_eq!(stats.fallbacks, 0);
     let mut expected = [0usize; 6];
     for c in &cases {
-        expected[usize::from(c.reason.code() - 1)] += 1;
+        if let Path::Polished(reason) = c.path {
+            expected[usize::from(reason.code() - 1)] += 1;
+        }
     }
     assert_eq!(stats.polished_reasons, expected);
+    assert_eq!(stats.polished, expected.iter().sum::<usize>());
+    assert!(
+        stats.polished > 0 && stats.polished < n,
+        "both tiers exercised"
+    );
+    assert_eq!(stats.fallbacks, 0);
     for (i, c) in cases.iter().enumerate() {
         let s = exact::solve(&Derivatives::from_array(c.x)).unwrap();
         let l = s.phugoid.roots.dominant();
@@ -346,29 +399,14 @@ fn batch_counts_the_second_tier_and_matches_the_single_solve() {
 }
 
 #[test]
-fn not_oscillatory_in_the_phugoid_only_batch_is_answered_by_the_second_tier() {
-    // Generated airplane (seed 2026): the phugoid-only batch kernel (short period not polished) lands on
-    // a real root from a complex start (`NotOscillatory`); the phugoid is a real pair, one root divergent.
-    // 50-digit mpmath (as in the module docs): 0.011054157415544389854, -0.013370596634785859553,
-    // -0.024070584547713697707 +- 0.028997610805145656455 i.
-    let x = [
-        -0.0011657849699911375,
-        -0.005545875906364892,
-        -0.001493562925341335,
-        0.004213322784175984,
-        0.000591263141719006,
-        -0.03654086422853592,
-        -0.0008572960804302312,
-        -0.012750959116141809,
-    ];
-    let reference = [
-        (0.011054157415544389854, 0.0),
-        (-0.013370596634785859553, 0.0),
-        (-0.024070584547713697707, 0.028997610805145656455),
-    ];
-    let cols: [Vec<f64>; 8] = std::array::from_fn(|j| vec![x[j]]);
+fn phugoid_only_batch_is_within_1e_12_of_50_digit_eigenvalues() {
+    // The phugoid-only kernel skips the short-period polish where the modes are well separated; its
+    // phugoid is held to the same references.
+    let cases = cases();
+    let n = cases.len();
+    let cols: [Vec<f64>; 8] = std::array::from_fn(|j| cases.iter().map(|c| c.x[j]).collect());
     let view = DerivativeColumns::new(std::array::from_fn(|j| &cols[j][..])).unwrap();
-    let (mut re, mut im, mut st) = (vec![0.0], vec![0.0], vec![9u8]);
+    let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![9u8; n]);
     let out = ModeOutput {
         re: &mut re,
         im: &mut im,
@@ -376,21 +414,23 @@ fn not_oscillatory_in_the_phugoid_only_batch_is_answered_by_the_second_tier() {
         vector: None,
     };
     let stats = batch::exact_phugoid(&view, out, &BatchOptions::single_thread()).unwrap();
-    let mut expected = [0usize; 6];
-    expected[usize::from(Fallback::NotOscillatory.code() - 1)] = 1;
-    assert_eq!(stats.polished_reasons, expected);
     assert_eq!(stats.fallbacks, 0);
-    assert_eq!(st[0], status::REAL);
-    assert_eq!(im[0], 0.0);
-    assert!(
-        (re[0] - reference[0].0).abs() <= RELATIVE * reference[0].0.abs(),
-        "{}",
-        re[0]
-    );
-    // The single solve (short period polished) declines it for its own reason; the second tier answers.
-    let d = Derivatives::from_array(x);
-    let (s, path) = exact::solve_with_path(&d).unwrap();
-    assert!(matches!(path, Path::Polished(_)), "{path:?}");
-    check_roots(&s.phugoid.roots, &reference, "not oscillatory");
-    check_roots(&s.short_period.roots, &reference, "not oscillatory");
+    for (i, c) in cases.iter().enumerate() {
+        let s = exact::solve(&Derivatives::from_array(c.x)).unwrap();
+        assert_eq!(
+            st[i] == status::OSCILLATORY,
+            s.phugoid.roots.is_oscillatory()
+        );
+        let l = Complex64::new(re[i], im[i]);
+        let best = c
+            .reference
+            .iter()
+            .map(|&(r, m)| (l - Complex64::new(r, m)).norm() / Complex64::new(r, m).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            best <= RELATIVE,
+            "{}: {l} is {best:e} from the reference",
+            c.why
+        );
+    }
 }

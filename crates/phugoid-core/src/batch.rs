@@ -41,21 +41,24 @@ use rayon::prelude::*;
 
 /// Airplanes solved side by side in the straight-line kernel (independent work for the processor's
 /// pipelines, and SIMD where the compiler finds it).
-const LANES: usize = 8;
+const LANES: usize = 16;
 
-/// `LANES` consecutive values of a slice (at least `LANES` long).
+/// Lanes of the eigenvector pass (its per-lane stores favour fewer).
+const VECTOR_LANES: usize = 8;
+
+/// `L` consecutive values of a slice (at least `L` long).
 #[inline(always)]
-fn lanes_of(x: &[f64]) -> Lanes<LANES> {
-    let mut r = [0.0; LANES];
-    r.copy_from_slice(&x[..LANES]);
+fn lanes_of<const L: usize>(x: &[f64]) -> Lanes<L> {
+    let mut r = [0.0; L];
+    r.copy_from_slice(&x[..L]);
     Lanes(r)
 }
 
-/// The derivatives of points `i0 .. i0 + LANES`, lane-wise.
+/// The derivatives of points `i0 .. i0 + L`, lane-wise.
 #[inline(always)]
-fn lanes_at(cols: &DerivativeColumns, i0: usize) -> [Lanes<LANES>; 8] {
+fn lanes_at<const L: usize>(cols: &DerivativeColumns, i0: usize) -> [Lanes<L>; 8] {
     let c = cols.columns();
-    let mut x = [Lanes([0.0; LANES]); 8];
+    let mut x = [Lanes([0.0; L]); 8];
     for j in 0..8 {
         x[j] = lanes_of(&c[j][i0..]);
     }
@@ -266,14 +269,19 @@ impl<'a> ModeOutput<'a> {
         }
     }
 
-    fn write_mode(&mut self, i: usize, mode: &ModeSolution) {
-        let l = mode.roots.dominant();
+    /// The root and status of point `i`, not its vector.
+    fn write_roots(&mut self, i: usize, roots: &Roots) {
+        let l = roots.dominant();
         self.re[i] = l.re;
         self.im[i] = l.im;
-        self.status[i] = match mode.roots {
+        self.status[i] = match roots {
             Roots::Oscillatory(_) => status::OSCILLATORY,
             Roots::Real(_) => status::REAL,
         };
+    }
+
+    fn write_mode(&mut self, i: usize, mode: &ModeSolution) {
+        self.write_roots(i, &mode.roots);
         if let Some(v) = self.vector.as_deref_mut() {
             write_vector(&mut v[6 * i..6 * i + 6], mode.eigenvector.as_ref());
         }
@@ -449,47 +457,60 @@ where
     }
 }
 
-/// Passes 1-2 of [`exact_chunk`], compiled twice: for the baseline x86-64 target (SSE2, 2 lanes per
-/// instruction) and with AVX2 (4 lanes), chosen at run time. Both use only IEEE add, mul, div and sqrt (no
-/// fused multiply-add), so their results are bit for bit the same.
-fn structured_passes(
-    cols: &DerivativeColumns,
-    ph: &mut ModeOutput,
-    sp: Option<&mut ModeOutput>,
-    reason: &mut [u8],
-) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor supports AVX2, checked just above.
-            unsafe { structured_passes_avx2(cols, ph, sp, reason) };
-            return;
+/// Run `$inline(args)` compiled for the best instruction set the processor has: AVX-512F (8 lanes per
+/// instruction), AVX2 (4) or the baseline x86-64 target (SSE2, 2), chosen at run time. The kernels use only
+/// IEEE add, mul, div and sqrt and bitwise selects (no fused multiply-add), so every variant gives the same
+/// results bit for bit.
+macro_rules! simd_dispatch {
+    ($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) => $inline:ident) => {
+        $(#[$doc])*
+        fn $name($($arg: $ty),*) {
+            #[cfg(target_arch = "x86_64")]
+            {
+                #[target_feature(enable = "avx512f")]
+                fn avx512($($arg: $ty),*) {
+                    $inline($($arg),*)
+                }
+                #[target_feature(enable = "avx2")]
+                fn avx2($($arg: $ty),*) {
+                    $inline($($arg),*)
+                }
+                if std::arch::is_x86_feature_detected!("avx512f") {
+                    // SAFETY: the processor supports AVX-512F, checked just above.
+                    return unsafe { avx512($($arg),*) };
+                }
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the processor supports AVX2, checked just above.
+                    return unsafe { avx2($($arg),*) };
+                }
+            }
+            $inline($($arg),*)
         }
-    }
-    structured_passes_inline(cols, ph, sp, reason)
+    };
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn structured_passes_avx2(
-    cols: &DerivativeColumns,
-    ph: &mut ModeOutput,
-    sp: Option<&mut ModeOutput>,
-    reason: &mut [u8],
-) {
-    structured_passes_inline(cols, ph, sp, reason)
+simd_dispatch! {
+    /// Pass 1 of [`exact_chunk`]: the roots, branch-free, [`LANES`] airplanes at a time, the remainder one by
+    /// one; the kernel's [`Fallback`] code per point in `state`.
+    fn kernel_pass(cols: &DerivativeColumns, ph: &mut ModeOutput, sp: Option<&mut ModeOutput>, state: &mut [u8])
+        => kernel_pass_inline
 }
 
-/// Pass 1: roots, branch-free, [`LANES`] airplanes at a time, the remainder one by one. Pass 2: the
-/// closed-form eigenvectors. Marks in `reason` the points pass 3 must solve by the generic path.
+simd_dispatch! {
+    /// Pass 3 of [`exact_chunk`]: the closed-form eigenvectors of the roots in `re`, `im`; the points whose
+    /// formula cancels are pushed to `redo`.
+    fn vector_pass(cols: &DerivativeColumns, re: &[f64], im: &[f64], out: &mut [Complex64], redo: &mut Vec<usize>)
+        => vectors
+}
+
 // Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn structured_passes_inline(
+fn kernel_pass_inline(
     cols: &DerivativeColumns,
     ph: &mut ModeOutput,
     mut sp: Option<&mut ModeOutput>,
-    reason: &mut [u8],
+    state: &mut [u8],
 ) {
     let n = cols.len();
     let full = n - n % LANES;
@@ -502,7 +523,7 @@ fn structured_passes_inline(
         } else {
             status::OSCILLATORY
         };
-        reason[i] = k.reason as u8;
+        state[i] = k.reason as u8;
         if let Some(sp) = sp.as_deref_mut() {
             let real = k.sp_im == 0.0;
             // The dominant real root is the larger one.
@@ -545,19 +566,35 @@ fn structured_passes_inline(
         };
         write(i, k);
     }
-    // Pass 2: closed-form eigenvectors.
-    if let Some(v) = ph.vector.as_deref_mut() {
-        vectors(cols, ph.re, ph.im, v, reason);
-    }
-    if let Some(sp) = sp {
-        if let Some(v) = sp.vector.as_deref_mut() {
-            vectors(cols, sp.re, sp.im, v, reason);
+}
+
+/// Write both modes of point `i` from the generic path (values and vectors), or NaN with the status code
+/// of its error.
+fn write_generic(d: &Derivatives, i: usize, ph: &mut ModeOutput, sp: Option<&mut ModeOutput>) {
+    match exact::solve_generic(d) {
+        Ok(s) => {
+            ph.write_mode(i, &s.phugoid);
+            if let Some(sp) = sp {
+                sp.write_mode(i, &s.short_period);
+            }
+        }
+        Err(e) => {
+            let code = match e {
+                crate::Error::Input(_) => status::INVALID_INPUT,
+                crate::Error::NoConvergence { .. } => status::SOLVER_FAILED,
+            };
+            ph.write_nan(i, code);
+            if let Some(sp) = sp {
+                sp.write_nan(i, code);
+            }
         }
     }
 }
 
-/// One chunk of [`exact_modes`]: the straight-line structured pass, then the second tier and the generic
-/// path where needed.
+/// One chunk of [`exact_modes`]: (1) the straight-line structured kernel; (2) for the points it declines,
+/// the second tier's roots; (3) the closed-form eigenvectors of every point in one vectorized pass; (4) the
+/// generic path's whole answer where the second tier declines too or an eigenvector formula cancels (rare),
+/// NaN and [`status::INVALID_INPUT`] for invalid inputs.
 // Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
 #[allow(clippy::needless_range_loop)]
 fn exact_chunk(
@@ -566,157 +603,132 @@ fn exact_chunk(
     mut sp: Option<&mut ModeOutput>,
 ) -> BatchStats {
     let n = cols.len();
-    let mut reason = vec![0u8; n];
-    structured_passes(cols, ph, sp.as_deref_mut(), &mut reason);
-    // Pass 3: the second tier, then the generic path, where the fast kernel did not apply.
+    // Per point: 0 (the kernel answered) or the Fallback code that sent it to the second tier.
+    let mut state = vec![0u8; n];
+    kernel_pass(cols, ph, sp.as_deref_mut(), &mut state);
     let mut stats = BatchStats {
         points: n,
         ..BatchStats::default()
     };
+    // Points to be written after the vector pass: invalid (true) or for the generic path (false).
+    let mut late: Vec<(usize, bool)> = Vec::new();
     for i in 0..n {
-        let Some(why) = Fallback::from_code(reason[i]) else {
+        let Some(why) = Fallback::from_code(state[i]) else {
             continue;
         };
         let d = cols.get(i);
         if d.validate().is_err() {
+            late.push((i, true));
+            continue;
+        }
+        let k = usize::from(why.code() - 1);
+        if let Some((phugoid, short_period)) = structured::polished_roots(&d) {
+            stats.polished += 1;
+            stats.polished_reasons[k] += 1;
+            ph.write_roots(i, &phugoid);
+            if let Some(sp) = sp.as_deref_mut() {
+                sp.write_roots(i, &short_period);
+            }
+        } else {
+            stats.fallbacks += 1;
+            stats.fallback_reasons[k] += 1;
+            late.push((i, false));
+        }
+    }
+    // The vectors of every point (those written late are overwritten below).
+    let mut redo = Vec::new();
+    if let Some(v) = ph.vector.as_deref_mut() {
+        vector_pass(cols, ph.re, ph.im, v, &mut redo);
+    }
+    if let Some(sp) = sp.as_deref_mut() {
+        if let Some(v) = sp.vector.as_deref_mut() {
+            vector_pass(cols, sp.re, sp.im, v, &mut redo);
+        }
+    }
+    redo.sort_unstable();
+    redo.dedup();
+    for i in redo {
+        if late.iter().any(|&(j, _)| j == i) {
+            continue;
+        }
+        // The eigenvector formula cancels: the generic path answers the whole point. Counted under the
+        // reason that sent it to the second tier, or under DegenerateVector when the kernel had answered.
+        let k = match Fallback::from_code(state[i]) {
+            Some(why) => {
+                let k = usize::from(why.code() - 1);
+                stats.polished -= 1;
+                stats.polished_reasons[k] -= 1;
+                k
+            }
+            None => usize::from(Fallback::DegenerateVector.code() - 1),
+        };
+        stats.fallbacks += 1;
+        stats.fallback_reasons[k] += 1;
+        late.push((i, false));
+    }
+    for (i, invalid) in late {
+        if invalid {
             ph.write_nan(i, status::INVALID_INPUT);
             if let Some(sp) = sp.as_deref_mut() {
                 sp.write_nan(i, status::INVALID_INPUT);
             }
-            continue;
-        }
-        let k = usize::from(why.code() - 1);
-        if let Some(s) = structured::solve_polished(&d) {
-            stats.polished += 1;
-            stats.polished_reasons[k] += 1;
-            ph.write_mode(i, &s.phugoid);
-            if let Some(sp) = sp.as_deref_mut() {
-                sp.write_mode(i, &s.short_period);
-            }
-            continue;
-        }
-        stats.fallbacks += 1;
-        stats.fallback_reasons[k] += 1;
-        match exact::solve_generic(&d) {
-            Ok(s) => {
-                ph.write_mode(i, &s.phugoid);
-                if let Some(sp) = sp.as_deref_mut() {
-                    sp.write_mode(i, &s.short_period);
-                }
-            }
-            Err(e) => {
-                let code = match e {
-                    crate::Error::Input(_) => status::INVALID_INPUT,
-                    crate::Error::NoConvergence { .. } => status::SOLVER_FAILED,
-                };
-                ph.write_nan(i, code);
-                if let Some(sp) = sp.as_deref_mut() {
-                    sp.write_nan(i, code);
-                }
-            }
+        } else {
+            write_generic(&cols.get(i), i, ph, sp.as_deref_mut());
         }
     }
     stats.count_status(ph);
     stats
 }
 
-/// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk; marks
-/// [`Fallback::DegenerateVector`] where the formula cancels (unless another reason is already set).
+/// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk, straight-line over
+/// [`VECTOR_LANES`] points and stored as they are (the arithmetic of [`structured::eigenvector`], bit for
+/// bit); the few points where Δζ is (nearly) zero or the formula cancels are then done one by one by
+/// [`structured::normalized`], and those where it cancels are pushed to `redo`.
 #[inline(always)]
 fn vectors(
     cols: &DerivativeColumns,
     re: &[f64],
     im: &[f64],
     out: &mut [Complex64],
-    reason: &mut [u8],
+    redo: &mut Vec<usize>,
 ) {
     let n = re.len();
-    let full = n - n % LANES;
-    for i0 in (0..full).step_by(LANES) {
+    let full = n - n % VECTOR_LANES;
+    let flat: &mut [f64] = bytemuck::cast_slice_mut(out);
+    let mut exceptions = Vec::new();
+    for i0 in (0..full).step_by(VECTOR_LANES) {
         let x = lanes_at(cols, i0);
-        let lr = lanes_of(&re[i0..i0 + LANES]);
-        let li = lanes_of(&im[i0..i0 + LANES]);
+        let lr = lanes_of(&re[i0..i0 + VECTOR_LANES]);
+        let li = lanes_of(&im[i0..i0 + VECTOR_LANES]);
         let (w, sound) = structured::raw_vector_lanes(&x, lr, li);
-        let (norm, zeta, pr, pi) = normalization(&w);
+        let (norm, zeta, pr, pi) = structured::normalization(&w);
         // The normalized components lane-wise: w times conj(zeta) / (|zeta| |w|).
-        let mut z = [Lanes([0.0; LANES]); 12];
+        let mut z = [Lanes([0.0; VECTOR_LANES]); 12];
         for k in 0..6 {
             let (a, b) = (w[2 * k], w[2 * k + 1]);
             z[2 * k] = a * pr - b * pi;
             z[2 * k + 1] = a * pi + b * pr;
         }
-        for l in 0..LANES {
-            let i = i0 + l;
-            let dst = &mut out[6 * i..6 * i + 6];
-            if zeta.0[l] > 1e-12 * norm.0[l] {
-                for (k, c) in dst.iter_mut().enumerate() {
-                    *c = Complex64::new(z[2 * k].0[l], z[2 * k + 1].0[l]);
-                }
-                // Real by construction; clear what rounding leaves.
-                dst[4].im = 0.0;
-                if reason[i] == 0 && !(sound.0[l] && norm.0[l].is_finite()) {
-                    reason[i] = Fallback::DegenerateVector.code();
-                }
-            } else {
-                let mut wl = [0.0; 12];
-                for k in 0..12 {
-                    wl[k] = w[k].0[l];
-                }
-                finish_vector(
-                    &wl,
-                    (norm.0[l], zeta.0[l], pr.0[l], pi.0[l]),
-                    sound.0[l],
-                    dst,
-                    &mut reason[i],
-                );
+        // Δζ is real by construction; clear what rounding leaves.
+        z[9] = Lanes([0.0; VECTOR_LANES]);
+        let dst = &mut flat[12 * i0..12 * (i0 + VECTOR_LANES)];
+        for l in 0..VECTOR_LANES {
+            for j in 0..12 {
+                dst[12 * l + j] = z[j].0[l];
             }
         }
-    }
-    for i in full..n {
-        let (w, sound) = structured::raw_vector(&cols.array(i), re[i], im[i]);
-        let nz = normalization(&w);
-        finish_vector(&w, nz, sound, &mut out[6 * i..6 * i + 6], &mut reason[i]);
-    }
-}
-
-/// The paper normalization's factors (unit 2-norm, zeta real positive): `|w|`, `|zeta|` and the phase
-/// `conj(zeta) / (|zeta| |w|)`, lane-wise.
-#[inline(always)]
-fn normalization<T: Real>(w: &[T; 12]) -> (T, T, T, T) {
-    let mut norm2 = w[0] * w[0];
-    for c in &w[1..] {
-        norm2 = norm2 + *c * *c;
-    }
-    let (zr, zi) = (w[8], w[9]);
-    let zeta = (zr * zr + zi * zi).sqrt();
-    let norm = norm2.sqrt();
-    let f = T::splat(1.0) / (zeta * norm);
-    (norm, zeta, zr * f, -zi * f)
-}
-
-/// Write one normalized vector; where zeta is (nearly) zero the shared [`crate::system::normalize`] picks
-/// the anchor instead. Marks [`Fallback::DegenerateVector`] where the formula cancels.
-#[inline(always)]
-fn finish_vector(
-    w: &[f64; 12],
-    (norm, zeta, pr, pi): (f64, f64, f64, f64),
-    sound: bool,
-    dst: &mut [Complex64],
-    reason: &mut u8,
-) {
-    if zeta > 1e-12 * norm {
-        for (k, c) in dst.iter_mut().enumerate() {
-            let (a, b) = (w[2 * k], w[2 * k + 1]);
-            *c = Complex64::new(a * pr - b * pi, a * pi + b * pr);
+        let ok = (Lanes::splat(1e-12) * norm).lt(zeta) & sound & norm.finite();
+        if !Lanes::all(ok) {
+            exceptions.extend((0..VECTOR_LANES).filter(|&l| ok.0[l] == 0).map(|l| i0 + l));
         }
-        // Real by construction; clear what rounding leaves.
-        dst[4].im = 0.0;
-    } else {
-        let v = Eigenvector::from_fn(|k, _| Complex64::new(w[2 * k], w[2 * k + 1]));
-        write_vector(dst, crate::system::normalize(&v).as_ref());
     }
-    if *reason == 0 && !(sound && norm.is_finite()) {
-        *reason = Fallback::DegenerateVector.code();
+    exceptions.extend(full..n);
+    for i in exceptions {
+        let (w, sound) = structured::raw_vector(&cols.array(i), re[i], im[i]);
+        match structured::normalized(&w, sound) {
+            Some(v) => out[6 * i..6 * i + 6].copy_from_slice(v.as_slice()),
+            None => redo.push(i),
+        }
     }
 }
 

@@ -105,12 +105,27 @@ pub fn identify_pairs(dynamic: [Complex64; 4]) -> (Roots, Roots) {
     }
 }
 
-/// Split four roots of a real quartic into two pairs (see the module documentation).
+/// Split four roots of a real quartic into two pairs (see the module documentation). No allocation: the
+/// batch's second tier calls it per point.
 fn pair_roots(r: [Complex64; 4]) -> (Roots, Roots) {
-    let upper: Vec<Complex64> = r.iter().copied().filter(|z| z.im > 0.0).collect();
-    let lower: Vec<Complex64> = r.iter().copied().filter(|z| z.im < 0.0).collect();
-    let mut real: Vec<f64> = r.iter().filter(|z| z.im == 0.0).map(|z| z.re).collect();
+    let zero = Complex64::new(0.0, 0.0);
+    let (mut upper, mut lower, mut real) = ([zero; 4], [zero; 4], [0.0f64; 4]);
+    let (mut nu, mut nl, mut nr) = (0, 0, 0);
+    for z in r {
+        if z.im > 0.0 {
+            upper[nu] = z;
+            nu += 1;
+        } else if z.im < 0.0 {
+            lower[nl] = z;
+            nl += 1;
+        } else if z.im == 0.0 {
+            real[nr] = z.re;
+            nr += 1;
+        }
+    }
+    let real = &mut real[..nr];
     real.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+    let lower = &lower[..nl];
     let nearest_conjugate = |u: Complex64| {
         lower
             .iter()
@@ -118,7 +133,7 @@ fn pair_roots(r: [Complex64; 4]) -> (Roots, Roots) {
             .min_by(|a, b| (u - a.conj()).norm().total_cmp(&(u - b.conj()).norm()))
             .unwrap_or(u.conj())
     };
-    match (upper.len(), real.len()) {
+    match (nu, nr) {
         (2, 0) => (
             Roots::from_pair(upper[0], nearest_conjugate(upper[0])),
             Roots::from_pair(upper[1], nearest_conjugate(upper[1])),

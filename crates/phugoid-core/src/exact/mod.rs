@@ -1,14 +1,15 @@
 //! The exact solution of Eq. (1): all six eigenvalues, the phugoid and short-period pairs, their eigenvectors.
 //!
 //! Two solvers, one answer:
-//! - [`structured`]: the characteristic quartic of the 4x4 block in closed form, Newton's method from
-//!   Phillips' Eq. (34), the short period by deflation, eigenvectors in closed form. Tens of times faster,
-//!   and it reports a [`Fallback`] reason wherever a case is outside what it covers.
+//! - [`structured`]: the characteristic quartic of the 4x4 block in closed form, its phugoid factor by
+//!   Bairstow's iteration from the low-frequency quadratic, the short period by deflation, eigenvectors in
+//!   closed form. Tens of times faster, and it reports a [`Fallback`] reason wherever a case is outside
+//!   what it covers.
 //! - [`generic`]: nalgebra's real Schur decomposition and a complex-SVD null vector, making no use of the
 //!   structure; the reference the structured solver is tested against, and its fallback.
 //!
 //! [`solve`] runs in three tiers, each only where the one before declines:
-//! 1. the fast structured kernel (straight-line Newton, [`structured::solve`]);
+//! 1. the fast structured kernel (straight-line Bairstow iteration, [`structured::solve`]);
 //! 2. [`structured::solve_polished`]: all four roots of the quartic from the Schur decomposition of the
 //!    balanced 4x4 block, each quadratic factor polished by Bairstow's method on the closed-form quartic
 //!    (quadratically convergent even at a double root, so a nearly critically damped phugoid is solved to

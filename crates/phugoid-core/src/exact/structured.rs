@@ -1,5 +1,6 @@
-//! The structured exact solution of Eq. (1): the characteristic quartic in closed form, Newton's method
-//! from Phillips' Eq. (34), the short period by deflation, the eigenvectors in closed form.
+//! The structured exact solution of Eq. (1): the characteristic quartic in closed form, its phugoid factor
+//! by Bairstow's iteration from the low-frequency quadratic, the short period by deflation, the
+//! eigenvectors in closed form.
 //!
 //! # The structure used
 //! In Eq. (1) the positions Δξ and Δζ feed nothing back (columns 4 and 5 of the matrix are zero), so
@@ -31,34 +32,37 @@
 //! normalized by [`crate::system::normalize`], as the generic path does.
 //!
 //! # The roots
-//! Phillips' Eq. (34) (with the ratios of Eqs. 35-37) is within about 1% of the phugoid root for a
-//! conventional airplane; the low-frequency quadratic of the quartic, `c2 l^2 + c1 l + c0 = 0`, is a second
-//! candidate that also keeps `R_M`. Complex Newton on `P` from whichever of the two gives the smaller first
-//! step (a fixed number of steps, so that the batch loop is straight-line code) converges to full double
-//! precision; the quartic divided by the phugoid factor `lambda^2 - 2 Re(l) lambda + |l|^2` leaves the
-//! short-period quadratic, whose roots are polished by Newton on `P` too.
+//! The roots are found as two real quadratic factors `P = (lambda^2 + u lambda + v)(lambda^2 + q1 lambda +
+//! q0)`, which covers an oscillatory phugoid, one split into two real roots and four real roots alike, with
+//! no branch. The phugoid factor starts from the low-frequency quadratic of the quartic, `c2 l^2 + c1 l +
+//! c0` (the two high-order terms dropped: off by about `(omega_ph / omega_sp)^2`, 1e-4 for a conventional
+//! airplane), and Bairstow's iteration (Newton on `(u, v)` for a zero remainder of `P / (l^2 + u l + v)`)
+//! converges quadratically to full double precision, also at a double root (a critically damped phugoid,
+//! where Newton on `P` itself is only linear). Phillips' Eq. (34) is within about 1% of the phugoid root
+//! too, but it is no better a start here and does not exist for a statically unstable airplane. The
+//! short-period factor is the deflated quartic (the small roots deflated first: the stable order),
+//! polished by the same iteration when both modes are wanted or the modes are not well separated.
 //!
-//! A phugoid split into two real roots (statically unstable or heavily damped airplanes) is solved by a
-//! real branch computed alongside: real Newton from the two real roots of the low-frequency quadratic,
-//! deflation by `(lambda - r1)(lambda - r2)`, the same short-period polish. It answers where the complex
-//! branch does not and its own tests pass.
+//! The iteration is straight-line code over lanes of airplanes (selects, not branches): a fixed number of
+//! steps, [`EXTRA_ITERATIONS`] more for the lanes still converging, the short-period polish for the lanes
+//! that need it; a lane's result depends on its own inputs only.
+//!
+//! The phugoid is the factor of lower undamped frequency `sqrt|v|` (the iteration may have found the other
+//! one where the modes are close) and, with four real roots, the pair of smaller magnitude, as in
+//! [`super::identify_modes`], so both paths identify the modes alike.
 //!
 //! # When it does not apply
-//! The solver reports a [`Fallback`] reason (the complex branch's), and [`super::solve`] hands the airplane
-//! to the second tier, [`solve_polished`] (quartic roots from closed-form or Schur starts, each quadratic
-//! factor polished by Bairstow's method, the same closed-form eigenvectors), and only where that declines
-//! too to the generic path, whenever neither branch passes. The complex branch fails when: neither start is
-//! oscillatory; Newton's last step is above [`STEP_TOLERANCE`] of the root, or did not contract by
-//! [`CONTRACTION`] without being at rounding level, or the residual is above its rounding bound; the
-//! converged phugoid is real; the phugoid's undamped frequency is above [`SEPARATION`] times the short
-//! period's (the pairing and the identification become delicate); anything is not finite. The real branch
-//! fails when: no real start; a root did not converge; the two roots coincide to 1e-6; a root lies within
-//! 1e-3 of the short-period frequency of zero (there it is ill-conditioned in the 6x6 problem and the
-//! generic path cannot be matched); the pair is not separated from the short period as above (with four
-//! real roots, both phugoid roots within [`SEPARATION`] of the smaller short-period root). The eigenvector
-//! formula cancelling is a reason too ([`Fallback::DegenerateVector`]). The phugoid is the pair with the
-//! lower undamped natural frequency, as in [`super::identify_modes`], so both paths identify the modes
-//! alike.
+//! The solver reports a [`Fallback`] reason and [`super::solve`] hands the airplane to the second tier,
+//! [`solve_polished`] (the four roots from closed-form or Schur starts, each quadratic factor polished by
+//! Bairstow's method, the same closed-form eigenvectors), and only where that declines too to the generic
+//! path. Reasons: no low-frequency quadratic (`c2 = 0`); the iteration did not converge (last step above
+//! [`STEP_TOLERANCE`] of the factor's scale, or not contracting by [`CONTRACTION`] without being at
+//! rounding level; or the phugoid root's residual above its rounding bound), typically a statically
+//! unstable airplane whose phugoid lies among three small roots; a real phugoid root within 1e-3 of the
+//! short-period frequency of zero (ill-conditioned in the 6x6 problem, where the generic path cannot be
+//! matched); frequencies or magnitudes equal to rounding, so that the identification is undecided, or the
+//! factors not multiplying back to the quartic; anything not finite; the eigenvector formula cancelling
+//! ([`Fallback::DegenerateVector`]).
 
 // Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
 #![allow(clippy::needless_range_loop)]
@@ -71,23 +75,35 @@ use crate::Derivatives;
 use num_complex::Complex64;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-/// Newton steps on the phugoid root from Eq. (34) (or the low-frequency quadratic). From a 1% start,
-/// quadratic convergence reaches rounding level in three or four; the rest is margin for starts some tens
-/// of percent off, and the last step is the convergence test.
-pub const PHUGOID_ITERATIONS: usize = 6;
+/// Bairstow steps on the phugoid factor from the low-frequency quadratic, for every airplane. The start is
+/// off by about `(omega_ph / omega_sp)^2` (1e-4 for a conventional airplane), so quadratic convergence
+/// reaches rounding level in three; the others are the convergence test and margin for starts some
+/// percent off (without them about 9% of the generated airplanes would need [`EXTRA_ITERATIONS`]).
+pub const PHUGOID_ITERATIONS: usize = 5;
 
-/// Newton steps polishing each short-period root from the deflated quadratic (already accurate to about
-/// the phugoid's relative error times the mode separation).
+/// Further Bairstow steps for the airplanes (lane-wise) whose phugoid factor has not converged after
+/// [`PHUGOID_ITERATIONS`] but is converging (last step below [`PROMISING`]).
+pub const EXTRA_ITERATIONS: usize = 4;
+
+/// A last step below this fraction of the factor's scale is worth [`EXTRA_ITERATIONS`] more; above it the
+/// iteration has not found the basin of a factor (three comparable small roots: statically unstable
+/// airplanes) and the second tier answers.
+pub const PROMISING: f64 = 1e-2;
+
+/// Bairstow steps polishing the short-period factor from the deflated quartic (already accurate to about
+/// the phugoid factor's relative error times the mode separation).
 pub const SHORT_PERIOD_ITERATIONS: usize = 3;
 
-/// Converged only when the last Newton step is at most this fraction of the root's magnitude (with quadratic
+/// Converged only when the last step is at most this fraction of the factor's scale (with quadratic
 /// convergence the error left is then of the order of its square).
 pub const STEP_TOLERANCE: f64 = 1e-10;
 
-/// Modes taken as well separated when `omega_n(phugoid) <= SEPARATION * omega_n(short period)`.
+/// Modes taken as well separated when `omega_n(phugoid) <= SEPARATION * omega_n(short period)` (and, with
+/// four real roots, both phugoid roots within it of the smaller short-period root): then the deflated
+/// short-period factor decides the identification without a polish.
 pub const SEPARATION: f64 = 0.3;
 
-/// The last Newton step must be at most this fraction of the one before (quadratic convergence under way)...
+/// The last step must be at most this fraction of the one before (quadratic convergence under way)...
 pub const CONTRACTION: f64 = 0.1;
 
 /// ... or at most this fraction of the root (rounding level, where steps no longer contract).
@@ -100,15 +116,15 @@ const RESIDUAL_BOUND: f64 = 64.0;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 #[repr(u8)]
 pub enum Fallback {
-    /// Eq. (34) is not applicable or predicts no oscillation: no starting point for Newton's method.
+    /// No low-frequency quadratic to start from (`c2 = 0`).
     NoStartingPoint = 1,
-    /// Newton's method on the phugoid or the short-period root did not converge (steps not contracting to
-    /// rounding level, or residual above its rounding bound), e.g. a double root.
+    /// Bairstow's iteration on the phugoid or the short-period factor did not converge (steps not
+    /// contracting to rounding level), or the phugoid root's residual is above its rounding bound.
     NoConvergence = 2,
-    /// The phugoid root the complex Newton iteration converged to is real (and the real branch did not
-    /// apply).
+    /// The phugoid is a real pair with a root within 1e-3 of the short-period frequency of zero.
     NotOscillatory = 3,
-    /// The phugoid and short-period undamped frequencies are within the factor [`SEPARATION`].
+    /// The two factors' undamped frequencies (or, with four real roots, the magnitudes that pair them) are
+    /// equal to rounding, or the polished factors do not multiply back to the quartic.
     RootsClose = 4,
     /// A value is not finite (overflow, or non-finite input).
     NonFinite = 5,
@@ -142,7 +158,7 @@ impl Fallback {
         match self {
             Fallback::NoStartingPoint => "no starting point",
             Fallback::NoConvergence => "no convergence",
-            Fallback::NotOscillatory => "non-oscillatory phugoid",
+            Fallback::NotOscillatory => "real phugoid root near zero",
             Fallback::RootsClose => "roots close",
             Fallback::NonFinite => "non-finite",
             Fallback::DegenerateVector => "degenerate eigenvector",
@@ -252,9 +268,21 @@ impl Real for f64 {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Lanes<const L: usize>(pub [f64; L]);
 
-/// A lane-wise condition.
+/// A lane-wise condition: all bits set where true, none where false (the form SIMD compares produce, so
+/// that a select is three bitwise operations).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct LaneMask<const L: usize>(pub [bool; L]);
+pub(crate) struct LaneMask<const L: usize>(pub [u64; L]);
+
+impl<const L: usize> LaneMask<L> {
+    #[inline(always)]
+    fn from_fn(f: impl Fn(usize) -> bool) -> Self {
+        let mut r = [0u64; L];
+        for i in 0..L {
+            r[i] = 0u64.wrapping_sub(u64::from(f(i)));
+        }
+        LaneMask(r)
+    }
+}
 
 macro_rules! lane_op {
     ($tr:ident, $f:ident, $op:tt, $ty:ident, $el:ty) => {
@@ -275,8 +303,8 @@ lane_op!(Add, add, +, Lanes, f64);
 lane_op!(Sub, sub, -, Lanes, f64);
 lane_op!(Mul, mul, *, Lanes, f64);
 lane_op!(Div, div, /, Lanes, f64);
-lane_op!(BitAnd, bitand, &, LaneMask, bool);
-lane_op!(BitOr, bitor, |, LaneMask, bool);
+lane_op!(BitAnd, bitand, &, LaneMask, u64);
+lane_op!(BitOr, bitor, |, LaneMask, u64);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
@@ -326,41 +354,29 @@ impl<const L: usize> Real for Lanes<L> {
     }
     #[inline(always)]
     fn lt(self, o: Self) -> Self::Mask {
-        let mut r = [false; L];
-        for i in 0..L {
-            r[i] = self.0[i] < o.0[i];
-        }
-        LaneMask(r)
+        LaneMask::from_fn(|i| self.0[i] < o.0[i])
     }
     #[inline(always)]
     fn le(self, o: Self) -> Self::Mask {
-        let mut r = [false; L];
-        for i in 0..L {
-            r[i] = self.0[i] <= o.0[i];
-        }
-        LaneMask(r)
+        LaneMask::from_fn(|i| self.0[i] <= o.0[i])
     }
     #[inline(always)]
     fn ne(self, o: Self) -> Self::Mask {
-        let mut r = [false; L];
-        for i in 0..L {
-            r[i] = self.0[i] != o.0[i];
-        }
-        LaneMask(r)
+        LaneMask::from_fn(|i| self.0[i] != o.0[i])
     }
     #[inline(always)]
     fn finite(self) -> Self::Mask {
-        LaneMask(self.0.map(f64::is_finite))
+        LaneMask::from_fn(|i| self.0[i].is_finite())
     }
     #[inline(always)]
     fn all(m: Self::Mask) -> bool {
-        m.0.iter().all(|&x| x)
+        m.0.iter().fold(!0u64, |a, &x| a & x) != 0
     }
     #[inline(always)]
     fn select(m: Self::Mask, yes: Self, no: Self) -> Self {
         let mut r = no.0;
         for i in 0..L {
-            r[i] = if m.0[i] { yes.0[i] } else { no.0[i] };
+            r[i] = f64::from_bits((yes.0[i].to_bits() & m.0[i]) | (no.0[i].to_bits() & !m.0[i]));
         }
         Lanes(r)
     }
@@ -389,18 +405,6 @@ fn horner<T: Real>(c: &[T; 4], zr: T, zi: T) -> (T, T) {
     (pr * zr - pi * zi + c0, pr * zi + pi * zr)
 }
 
-/// One complex Newton step on the quartic at `z = (zr, zi)`: the step `P(z)/P'(z)`.
-#[inline(always)]
-fn newton_step<T: Real>(c: &[T; 4], zr: T, zi: T) -> (T, T) {
-    let [c3, c2, c1, _] = *c;
-    let (pr, pi) = horner(c, zr, zi);
-    let (mut dr, mut di) = (T::splat(4.0) * zr + T::splat(3.0) * c3, T::splat(4.0) * zi);
-    (dr, di) = (dr * zr - di * zi + T::splat(2.0) * c2, dr * zi + di * zr);
-    (dr, di) = (dr * zr - di * zi + c1, dr * zi + di * zr);
-    let inv = T::splat(1.0) / (dr * dr + di * di);
-    ((pr * dr + pi * di) * inv, (pi * dr - pr * di) * inv)
-}
-
 /// `sum |c_k| |z|^k` with `c_4 = 1`: the scale of the Horner rounding error of `P(z)`.
 #[inline(always)]
 fn horner_scale<T: Real>(c: &[T; 4], modulus: T) -> T {
@@ -408,49 +412,156 @@ fn horner_scale<T: Real>(c: &[T; 4], modulus: T) -> T {
     (((modulus + c3.abs()) * modulus + c2.abs()) * modulus + c1.abs()) * modulus + c0.abs()
 }
 
-/// `|P(z)/P'(z)|^2 / |z|^2` where `ok`, infinite elsewhere: how good a Newton start `z` is.
-#[inline(always)]
-fn relative_step<T: Real>(c: &[T; 4], ok: T::Mask, re: T, im: T) -> T {
-    let (dr, di) = newton_step(c, re, im);
-    let r = (dr * dr + di * di) / (re * re + im * im);
-    T::select(ok & r.finite(), r, T::splat(f64::INFINITY))
-}
-
-/// A polished root and whether its convergence test passed.
+/// A quadratic factor `lambda^2 + u lambda + v` of the quartic during Bairstow's iteration: the factor and
+/// the last two steps taken (for the convergence test).
 #[derive(Clone, Copy)]
-struct Polished<T: Real> {
-    re: T,
-    im: T,
-    converged: T::Mask,
+struct Factor<T: Real> {
+    u: T,
+    v: T,
+    du: T,
+    dv: T,
+    du_before: T,
+    dv_before: T,
 }
 
-/// `N` Newton steps from `(re, im)`, straight-line. Converged when the last step is below
-/// [`STEP_TOLERANCE`] of the root and either contracted by [`CONTRACTION`] on the step before (quadratic
-/// convergence under way, so the error left is of the order of the step squared) or is at rounding level
-/// ([`NOISE_FLOOR`]); and the residual `|P|` at the result is within its rounding bound.
+impl<T: Real> Factor<T> {
+    fn start(u: T, v: T) -> Self {
+        let inf = T::splat(f64::INFINITY);
+        Self {
+            u,
+            v,
+            du: inf,
+            dv: inf,
+            du_before: inf,
+            dv_before: inf,
+        }
+    }
+
+    /// `N` Bairstow steps on the quartic `c`, straight-line: Newton on `(u, v)` for a zero remainder of
+    /// `P / (lambda^2 + u lambda + v)`. With `P = (lambda^2 + q1 lambda + q0) F + r1 lambda + r0` and the
+    /// cofactor reduced, `Q = F + s1 lambda + s0`, the Jacobian of the remainder is
+    /// `d(r1, r0)/du = (-(s0 - u s1), v s1)`, `d(r1, r0)/dv = (-s1, -s0)` (as in [`bairstow`]).
+    #[inline(always)]
+    fn steps<const N: usize>(mut self, c: &[T; 4]) -> Self {
+        let [c3, c2, c1, c0] = *c;
+        for _ in 0..N {
+            let (u, v) = (self.u, self.v);
+            let q1 = c3 - u;
+            let q0 = c2 - u * q1 - v;
+            let r1 = c1 - u * q0 - v * q1;
+            let r0 = c0 - v * q0;
+            let (s1, s0) = (q1 - u, q0 - v);
+            let (j11, j12) = (u * s1 - s0, -s1);
+            let (j21, j22) = (v * s1, -s0);
+            let inv = T::splat(1.0) / (j11 * j22 - j12 * j21);
+            let du = (j12 * r0 - r1 * j22) * inv;
+            let dv = (j21 * r1 - j11 * r0) * inv;
+            self = Self {
+                u: u + du,
+                v: v + dv,
+                du,
+                dv,
+                du_before: self.du,
+                dv_before: self.dv,
+            };
+        }
+        self
+    }
+
+    /// The convergence test of [`bairstow`]: the last step below [`STEP_TOLERANCE`] of the factor's scale
+    /// (its roots' magnitude `m` for `u`, `m^2` for `v`) and either contracted by [`CONTRACTION`] on the
+    /// step before (quadratic convergence under way) or at rounding level ([`NOISE_FLOOR`]). The steps are
+    /// weighted by the final scale, `du^2 m^2 + dv^2` against `m^4`, which needs no division.
+    #[inline(always)]
+    fn converged(&self) -> T::Mask {
+        self.test().0
+    }
+
+    /// [`Factor::converged`], and whether the last step is below [`PROMISING`] of the factor's scale.
+    #[inline(always)]
+    fn test(&self) -> (T::Mask, T::Mask) {
+        let m2 = self.v.abs().max(T::splat(0.25) * self.u * self.u);
+        let m4 = m2 * m2;
+        let last = self.du * self.du * m2 + self.dv * self.dv;
+        let before = self.du_before * self.du_before * m2 + self.dv_before * self.dv_before;
+        let small = last.le(T::splat(STEP_TOLERANCE * STEP_TOLERANCE) * m4);
+        let contracted = last.le(T::splat(CONTRACTION * CONTRACTION) * before);
+        let noise = last.le(T::splat(NOISE_FLOOR * NOISE_FLOOR) * m4);
+        let finite = self.u.finite() & self.v.finite();
+        (
+            small & (contracted | noise) & finite,
+            last.le(T::splat(PROMISING * PROMISING) * m4) & finite,
+        )
+    }
+
+    /// Lane-wise `if mask { a } else { b }`.
+    #[inline(always)]
+    fn select(mask: T::Mask, a: Self, b: Self) -> Self {
+        Self {
+            u: T::select(mask, a.u, b.u),
+            v: T::select(mask, a.v, b.v),
+            du: T::select(mask, a.du, b.du),
+            dv: T::select(mask, a.dv, b.dv),
+            du_before: T::select(mask, a.du_before, b.du_before),
+            dv_before: T::select(mask, a.dv_before, b.dv_before),
+        }
+    }
+}
+
+/// [`PHUGOID_ITERATIONS`] Bairstow steps from `(u, v)`, and [`EXTRA_ITERATIONS`] more for the lanes whose
+/// convergence test failed with a last step below [`PROMISING`], when any did (a lane still taking large
+/// steps goes to the second tier). A lane's result depends on its own inputs only (a lane that had
+/// converged keeps its first result), so that lane groups, chunk sizes and thread counts change nothing.
 #[inline(always)]
-fn polish<T: Real, const N: usize>(c: &[T; 4], mut re: T, mut im: T) -> Polished<T> {
-    let mut last = T::splat(f64::INFINITY);
-    let mut before_last = T::splat(f64::INFINITY);
-    for _ in 0..N {
-        let (dr, di) = newton_step(c, re, im);
-        re = re - dr;
-        im = im - di;
-        before_last = last;
-        last = dr * dr + di * di;
+fn converge<T: Real>(c: &[T; 4], u: T, v: T) -> (Factor<T>, T::Mask) {
+    let f = Factor::start(u, v).steps::<PHUGOID_ITERATIONS>(c);
+    let (ok, promising) = f.test();
+    if T::all(ok | !promising) {
+        return (f, ok);
     }
-    let m2 = re * re + im * im;
-    let (pr, pi) = horner(c, re, im);
-    let bound = T::splat(RESIDUAL_BOUND * f64::EPSILON) * horner_scale(c, m2.sqrt());
-    let small = last.le(T::splat(STEP_TOLERANCE * STEP_TOLERANCE) * m2);
-    let contracted = last.le(T::splat(CONTRACTION * CONTRACTION) * before_last);
-    let noise = last.le(T::splat(NOISE_FLOOR * NOISE_FLOOR) * m2);
-    let residual = (pr * pr + pi * pi).le(bound * bound);
-    Polished {
-        re,
-        im,
-        converged: small & (contracted | noise) & residual,
-    }
+    // Only the lanes that asked for them take the extra steps' result: another lane's outcome must not
+    // depend on whether its group ran them.
+    let take = !ok & promising;
+    let more = f.steps::<EXTRA_ITERATIONS>(c);
+    (
+        Factor::select(take, more, f),
+        ok | (take & more.converged()),
+    )
+}
+
+/// The roots of `lambda^2 + u lambda + v` lane-wise, without cancellation: `(re, im, re2, complex)` with a
+/// conjugate pair as its upper root (`re2 = re`) or two real roots (`re` the larger in magnitude, `re2`
+/// from the product, `im = 0`).
+#[inline(always)]
+fn factor_roots_lanes<T: Real>(u: T, v: T) -> (T, T, T, T::Mask) {
+    let zero = T::splat(0.0);
+    let half = T::splat(-0.5) * u;
+    let disc = half * half - v;
+    let complex = disc.lt(zero);
+    let root = disc.abs().sqrt();
+    let big = half + T::select(zero.le(half), root, -root);
+    let small = T::select(big.ne(zero), v / big, zero);
+    (
+        T::select(complex, half, big),
+        T::select(complex, root, zero),
+        T::select(complex, half, small),
+        complex,
+    )
+}
+
+/// The roots of `lambda^2 + u lambda + v` as a mode reports them: `(re, im, re2)` with the upper root of a
+/// conjugate pair (`re2 = re`), or two real roots with the dominant (larger) first; and whether complex.
+#[inline(always)]
+fn ordered_roots<T: Real>(u: T, v: T) -> ((T, T, T), T::Mask) {
+    let (re, im, re2, complex) = factor_roots_lanes(u, v);
+    (
+        (
+            T::select(complex, re, re.max(re2)),
+            im,
+            T::select(complex, re2, re.min_of(re2)),
+        ),
+        complex,
+    )
 }
 
 /// The roots the structured kernel found, or the fallback reason (`reason != 0`), for one airplane (`T =
@@ -462,7 +573,8 @@ pub(crate) struct KernelRoots<T> {
     pub ph_im: T,
     /// The smaller root of a real phugoid pair (`ph_im == 0`; `ph_re` is then the larger).
     pub ph_re2: T,
-    /// Short period: the upper root of a complex pair (`sp_im > 0`), or the first real root (`sp_im = 0`).
+    /// Short period: the upper root of a complex pair (`sp_im > 0`), or the real root of larger magnitude
+    /// (`sp_im = 0`).
     pub sp_re: T,
     pub sp_im: T,
     /// The second real short-period root when `sp_im == 0`.
@@ -478,224 +590,135 @@ pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots<f64> {
 }
 
 /// The structured solve, `x = Derivatives::to_array()` (lane-wise), in straight-line code: no early exit,
-/// selects instead of branches.
+/// selects instead of branches (the one branch, the extra Bairstow steps, changes no lane's result).
 ///
-/// `POLISH_SP = false` skips the Newton polish of the short-period roots (the phugoid-only batch needs the
-/// short-period frequency only for the separation test, which the deflated quadratic gives well enough).
+/// `POLISH_SP = false` skips the Bairstow polish of the short-period factor (the phugoid-only batch needs
+/// the short period only for the separation and identification tests, which the deflated factor gives
+/// well enough).
 #[inline(always)]
 pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> KernelRoots<T> {
-    let [rx, rz, _rm, rg, rxa, rza, rma, rmq] = *x;
     let c = quartic_lanes(x);
     let zero = T::splat(0.0);
-    let half_ = T::splat(0.5);
+    let sep = T::splat(SEPARATION);
 
-    // First candidate start: Eq. (34) with the ratios of Eqs. (35)-(37).
-    let den = rma - rza * rmq;
-    let stability = rma / den;
-    let pitch_damping = rxa * rmq / den;
-    let phase_divergence = rg * stability * (rza + rmq) / den;
-    let h = half_ * rz;
-    let xr = rx / rz + pitch_damping;
-    let under = -(T::splat(4.0) * rg / rz) * stability - xr * xr;
-    let e_re = h * (xr - phase_divergence);
-    let e_im = h.abs() * under.max(zero).sqrt();
-    let eq34_ok = zero.lt(under) & e_re.finite() & e_im.finite() & zero.lt(e_im);
-    // Second candidate: the low-frequency quadratic of the quartic, c2 l^2 + c1 l + c0 = 0 (the two
-    // high-order terms dropped, an error of order (omega_ph / omega_sp)^2). Unlike Eq. (34) it keeps R_M.
-    let q_disc = T::splat(4.0) * c[1] * c[3] - c[2] * c[2];
-    let q_re = -half_ * c[2] / c[1];
-    let q_im = half_ * q_disc.max(zero).sqrt() / c[1].abs();
-    let quad_ok = zero.lt(q_disc) & q_re.finite() & q_im.finite() & zero.lt(q_im);
-    // Of the two, start from the one with the smaller relative Newton step.
-    let step34 = relative_step(&c, eq34_ok, e_re, e_im);
-    let step_q = relative_step(&c, quad_ok, q_re, q_im);
-    let start_ok = eq34_ok | quad_ok;
-    let use34 = step34.le(step_q);
-    // A harmless start where neither applies, so that the straight-line code stays finite.
-    let start_re = T::select(start_ok, T::select(use34, e_re, q_re), zero);
-    let start_im = T::select(start_ok, T::select(use34, e_im, q_im), T::splat(1.0));
+    // The phugoid factor from the low-frequency quadratic c2 l^2 + c1 l + c0 (the quartic's two
+    // high-order terms dropped: relative error of order (omega_ph / omega_sp)^2), polished by Bairstow.
+    let inv_c2 = T::splat(1.0) / c[1];
+    let (u0, v0) = (c[2] * inv_c2, c[3] * inv_c2);
+    let start_ok = u0.finite() & v0.finite();
+    let (u0, v0) = (T::select(start_ok, u0, zero), T::select(start_ok, v0, zero));
+    let (ph, ph_converged) = converge(&c, u0, v0);
 
-    // Complex branch: an oscillatory phugoid.
-    let ph = polish::<T, PHUGOID_ITERATIONS>(&c, start_re, start_im);
-    let ph_im = ph.im.abs();
-    let ph_oscillatory = (T::splat(1e-9) * ph.re.abs()).lt(ph_im);
-    let osc =
-        short_period::<T, POLISH_SP>(&c, T::splat(-2.0) * ph.re, ph.re * ph.re + ph_im * ph_im);
-    let osc_finite = ph.re.finite() & ph_im.finite() & osc.finite;
+    // The short-period factor by deflation, P = (l^2 + u l + v)(l^2 + q1 l + q0) (the small roots
+    // deflated first: the stable order).
+    let q1 = c[0] - ph.u;
+    let q0 = c[1] - ph.u * q1 - ph.v;
+    let deflated = factor_roots_lanes(q1, q0);
+    let (ph_roots, ph_complex) = ordered_roots(ph.u, ph.v);
+    // Well separated: the phugoid's undamped frequency within [`SEPARATION`] of the short period's
+    // (sqrt|v| of each factor) and, with four real roots, both phugoid roots within it of the smaller
+    // short-period root (the generic path pairs four real roots by magnitude). There the deflated factor
+    // decides the identification safely without a polish.
+    let four_real_separated = |ph_big: T, sp: &(T, T, T, T::Mask)| {
+        ph_complex | sp.3 | ph_big.le(sep * sp.0.abs().min_of(sp.2.abs()))
+    };
+    let ph_big = ph_roots.0.abs().max(ph_roots.2.abs());
+    let well = ph.v.abs().le(sep * sep * q0.abs()) & four_real_separated(ph_big, &deflated);
+    // Otherwise (and always when both modes are wanted) the short-period factor is polished on the quartic
+    // too, and the identification decided on the two converged factors.
+    // (As for the extra steps: only the lanes that need the polish take its result.)
+    let needs_polish = !well & ph_converged;
+    let (sp_u, sp_v, sp_converged) = if POLISH_SP || !T::all(!needs_polish) {
+        let f = Factor::start(q1, q0).steps::<SHORT_PERIOD_ITERATIONS>(&c);
+        let ok = f.converged();
+        if POLISH_SP {
+            (f.u, f.v, ok)
+        } else {
+            (
+                T::select(needs_polish, f.u, q1),
+                T::select(needs_polish, f.v, q0),
+                !needs_polish | ok,
+            )
+        }
+    } else {
+        (q1, q0, zero.le(zero))
+    };
+    // The factors multiply back to the quartic (the polish did not move to the phugoid's factor).
+    let product = [
+        ph.u + sp_u,
+        ph.v + ph.u * sp_u + sp_v,
+        ph.u * sp_v + sp_u * ph.v,
+        ph.v * sp_v,
+    ];
+    let scales = [
+        ph.u.abs() + sp_u.abs(),
+        ph.v.abs() + (ph.u * sp_u).abs() + sp_v.abs(),
+        (ph.u * sp_v).abs() + (sp_u * ph.v).abs(),
+        (ph.v * sp_v).abs(),
+    ];
+    let mut factors_ok = zero.le(zero);
+    for k in 0..4 {
+        factors_ok = factors_ok & (product[k] - c[k]).abs().le(T::splat(1e-10) * scales[k]);
+    }
+    // Identification as the generic path does it ([`super::identify_pairs`]): the phugoid is the factor of
+    // lower undamped frequency (the iteration from the low-frequency quadratic may have found the other one
+    // where the modes are not well separated), decided only when the two differ by more than rounding; with
+    // four real roots the generic path pairs the two nearest zero.
+    let swap = sp_v.abs().lt(ph.v.abs());
+    let (lo_u, lo_v) = (T::select(swap, sp_u, ph.u), T::select(swap, sp_v, ph.v));
+    let (hi_u, hi_v) = (T::select(swap, ph.u, sp_u), T::select(swap, ph.v, sp_v));
+    let (ph_roots, ph_complex) = ordered_roots(lo_u, lo_v);
+    let sp_roots = factor_roots_lanes(hi_u, hi_v);
+    let (ph_re, ph_im, ph_re2) = ph_roots;
+    let (sp_re, sp_im, sp_re2, sp_complex) = sp_roots;
+    let ph_big = ph_re.abs().max(ph_re2.abs());
+    let ph_small = ph_re.abs().min_of(ph_re2.abs());
+    let frequencies_apart = lo_v.abs().le(T::splat(1.0 - 2e-8) * hi_v.abs());
+    let magnitudes_apart = ph_complex
+        | sp_complex
+        | ph_big.le(T::splat(1.0 - 1e-8) * sp_re.abs().min_of(sp_re2.abs()));
+    let identified = well | (factors_ok & frequencies_apart & magnitudes_apart);
 
-    // Complex-branch reason, lowest code wins: select in reverse order of priority.
+    // The root whose eigenvector is used is a root of P to rounding.
+    let (pr, pi) = horner(&c, ph_re, ph_im);
+    let modulus = (ph_re * ph_re + ph_im * ph_im).sqrt();
+    let bound = T::splat(RESIDUAL_BOUND * f64::EPSILON) * horner_scale(&c, modulus);
+    let residual = (pr * pr + pi * pi).le(bound * bound);
+
+    // A real phugoid root within 1e-3 of the short-period frequency of zero is ill-conditioned in the 6x6
+    // problem (it nearly forms a triple root with the two rigid-body roots), where the generic path can be
+    // off by 1e-7 relative (the structured root is right, checked at 50 digits): the second tier decides.
+    let away_from_zero = ph_complex | (T::splat(1e-6) * hi_v.abs()).lt(ph_small * ph_small);
+    let finite = ph_re.finite()
+        & ph_im.finite()
+        & ph_re2.finite()
+        & sp_re.finite()
+        & sp_im.finite()
+        & sp_re2.finite();
+
+    // Reason, in reverse order of priority: a quartic that is not finite, no start, a result that is not
+    // finite, then the lowest code.
     let code = |f: Fallback| T::splat(f64::from(f.code()));
     let mut reason = zero;
-    reason = T::select(osc.separated, reason, code(Fallback::RootsClose));
-    reason = T::select(ph_oscillatory, reason, code(Fallback::NotOscillatory));
+    reason = T::select(identified, reason, code(Fallback::RootsClose));
+    reason = T::select(away_from_zero, reason, code(Fallback::NotOscillatory));
     reason = T::select(
-        ph.converged & osc.converged,
+        ph_converged & sp_converged & residual,
         reason,
         code(Fallback::NoConvergence),
     );
+    reason = T::select(finite, reason, code(Fallback::NonFinite));
     reason = T::select(start_ok, reason, code(Fallback::NoStartingPoint));
-    reason = T::select(osc_finite, reason, code(Fallback::NonFinite));
-    let osc_ok = reason.le(zero);
-    if T::all(osc_ok) {
-        // The common case, every lane answered: skip the real branch.
-        return KernelRoots {
-            ph_re: ph.re,
-            ph_im,
-            ph_re2: ph.re,
-            sp_re: osc.re,
-            sp_im: osc.im,
-            sp_re2: osc.re2,
-            reason,
-        };
-    }
-    // Real branch: a phugoid split into two real roots, from the real roots of the low-frequency quadratic
-    // (t = -(c1 + sign(c1) sqrt(disc)) / 2 without cancellation; roots t / c2 and c0 / t).
-    let r_disc = -q_disc;
-    let real_start = zero.le(r_disc) & c[1].ne(zero);
-    let sq = r_disc.max(zero).sqrt();
-    let t = -half_ * (c[2] + T::select(zero.le(c[2]), sq, -sq));
-    let x1 = T::select(real_start, t / c[1], zero);
-    let x2 = T::select(real_start & t.ne(zero), c[3] / t, zero);
-    let r1 = polish_real::<T, PHUGOID_ITERATIONS>(&c, x1);
-    let r2 = polish_real::<T, PHUGOID_ITERATIONS>(&c, x2);
-    let r_big = r1.re.abs().max(r2.re.abs());
-    // Two distinct roots (not one root found twice, not a near-double root) and both away from the two
-    // rigid-body roots at zero: a root within 1e-3 of the short-period frequency of zero is ill-conditioned
-    // in the 6x6 problem (it nearly forms a triple root with them), where the generic path can be off by
-    // 1e-7 relative (the structured root is right, checked at 50 digits) and agreement cannot be claimed.
-    let distinct = (T::splat(1e-6) * r_big).lt((r1.re - r2.re).abs());
-    let real = short_period::<T, POLISH_SP>(&c, -(r1.re + r2.re), r1.re * r2.re);
-    let away_from_zero = (T::splat(1e-3) * real.omega2.sqrt()).lt(r1.re.abs().min_of(r2.re.abs()));
-    // Identification as the generic path does it: with a complex short period the real pair is the
-    // phugoid when its undamped frequency is the lower (the separation test); with four real roots the
-    // phugoid is the two nearest zero, so both must lie within the separation of the short-period roots.
-    let four_real_ok =
-        !real.complex & r_big.le(T::splat(SEPARATION) * real.re.abs().min_of(real.re2.abs()));
-    let real_ok = real_start
-        & r1.converged
-        & r2.converged
-        & distinct
-        & away_from_zero
-        & real.converged
-        & real.separated
-        & (real.complex | four_real_ok)
-        & r1.re.finite()
-        & r2.re.finite()
-        & real.finite;
-
-    // The real branch answers where the complex one does not (both cannot pass: each requires its phugoid
-    // pair to be the lower-frequency one).
-    let use_real = !osc_ok & real_ok;
-    let pick = |a: T, b: T| T::select(use_real, a, b);
+    let c_finite = c[0].finite() & c[1].finite() & c[2].finite() & c[3].finite();
+    reason = T::select(c_finite, reason, code(Fallback::NonFinite));
     KernelRoots {
-        // Real phugoid: the dominant (larger) root first.
-        ph_re: pick(r1.re.max(r2.re), ph.re),
-        ph_im: pick(zero, ph_im),
-        ph_re2: pick(r1.re.min_of(r2.re), ph.re),
-        sp_re: pick(real.re, osc.re),
-        sp_im: pick(real.im, osc.im),
-        sp_re2: pick(real.re2, osc.re2),
-        reason: pick(zero, reason),
-    }
-}
-
-/// `N` real Newton steps from `x`, with the convergence test of [`polish`]. Straight-line.
-#[inline(always)]
-fn polish_real<T: Real, const N: usize>(c: &[T; 4], mut x: T) -> Polished<T> {
-    let [c3, c2, c1, c0] = *c;
-    let mut last = T::splat(f64::INFINITY);
-    let mut before_last = T::splat(f64::INFINITY);
-    for _ in 0..N {
-        let p = (((x + c3) * x + c2) * x + c1) * x + c0;
-        let dp = ((T::splat(4.0) * x + T::splat(3.0) * c3) * x + T::splat(2.0) * c2) * x + c1;
-        let dx = p / dp;
-        x = x - dx;
-        before_last = last;
-        last = dx * dx;
-    }
-    let m2 = x * x;
-    let p = (((x + c3) * x + c2) * x + c1) * x + c0;
-    let bound = T::splat(RESIDUAL_BOUND * f64::EPSILON) * horner_scale(c, x.abs());
-    let small = last.le(T::splat(STEP_TOLERANCE * STEP_TOLERANCE) * m2);
-    let contracted = last.le(T::splat(CONTRACTION * CONTRACTION) * before_last);
-    let noise = last.le(T::splat(NOISE_FLOOR * NOISE_FLOOR) * m2);
-    let residual = (p * p).le(bound * bound);
-    Polished {
-        re: x,
-        im: T::splat(0.0),
-        converged: small & (contracted | noise) & residual,
-    }
-}
-
-/// The short period from the quartic and the phugoid factor `lambda^2 + a lambda + b`.
-#[derive(Clone, Copy)]
-struct ShortPeriod<T: Real> {
-    /// Upper root of a complex pair, or the larger-magnitude real root.
-    re: T,
-    im: T,
-    /// The other real root (for a complex pair, `re` again).
-    re2: T,
-    complex: T::Mask,
-    converged: T::Mask,
-    /// Undamped frequency squared: `|l|^2` for a pair, `|l1 l2|` for real roots.
-    omega2: T,
-    /// The phugoid's undamped frequency within [`SEPARATION`] of it.
-    separated: T::Mask,
-    finite: T::Mask,
-}
-
-/// Deflation `P = (l^2 + a l + b)(l^2 + b1 l + b0)` (phugoid factor first: the small roots deflated first
-/// is the stable order), the quadratic's roots, polished by Newton on `P` when `POLISH_SP`.
-#[inline(always)]
-fn short_period<T: Real, const POLISH_SP: bool>(c: &[T; 4], a: T, b: T) -> ShortPeriod<T> {
-    let zero = T::splat(0.0);
-    let b1 = c[0] - a;
-    let b0 = c[1] - b - a * b1;
-    let half = T::splat(-0.5) * b1;
-    let disc = half * half - b0;
-    let complex = disc.lt(zero);
-    let root = disc.abs().sqrt();
-    // Real roots without cancellation: the larger in magnitude first, the other from the product.
-    let big = half + T::select(zero.le(half), root, -root);
-    let small = T::select(big.ne(zero), b0 / big, zero);
-    let s1_re = T::select(complex, half, big);
-    let s1_im = T::select(complex, root, zero);
-    let s2_re = T::select(complex, half, small);
-    let s2_im = T::select(complex, -root, zero);
-    let (sp, sp2) = if POLISH_SP {
-        (
-            polish::<T, SHORT_PERIOD_ITERATIONS>(c, s1_re, s1_im),
-            polish::<T, SHORT_PERIOD_ITERATIONS>(c, s2_re, s2_im),
-        )
-    } else {
-        let yes = zero.le(zero);
-        (
-            Polished {
-                re: s1_re,
-                im: s1_im,
-                converged: yes,
-            },
-            Polished {
-                re: s2_re,
-                im: s2_im,
-                converged: yes,
-            },
-        )
-    };
-    // A complex pair stays a pair: only its upper root is used, and the second polish is ignored.
-    let converged = sp.converged & (complex | sp2.converged);
-    let im = T::select(complex, sp.im.abs(), zero);
-    let re2 = T::select(complex, sp.re, sp2.re);
-    let omega2 = T::select(complex, sp.re * sp.re + im * im, (sp.re * sp2.re).abs());
-    ShortPeriod {
-        re: sp.re,
-        im,
-        re2,
-        complex,
-        converged,
-        omega2,
-        separated: b.abs().le(T::splat(SEPARATION * SEPARATION) * omega2),
-        finite: sp.re.finite() & im.finite() & re2.finite(),
+        ph_re,
+        ph_im,
+        ph_re2,
+        sp_re,
+        sp_im,
+        sp_re2,
+        reason,
     }
 }
 
@@ -745,18 +768,46 @@ pub(crate) fn raw_vector_lanes<T: Real>(x: &[T; 8], lr: T, li: T) -> ([T; 12], T
 /// the formula cancels or is not finite.
 pub fn eigenvector(d: &Derivatives, lambda: Complex64) -> Option<Eigenvector> {
     let (w, sound) = raw_vector(&d.to_array(), lambda.re, lambda.im);
-    if !sound {
+    normalized(&w, sound)
+}
+
+/// The paper normalization's factors of a raw vector `w` ([`raw_vector_lanes`]): `|w|`, `|zeta|` and the
+/// phase `conj(zeta) / (|zeta| |w|)`, lane-wise (the batch's vector pass uses the same function, so that
+/// its vectors are bit for bit those of [`eigenvector`]).
+#[inline(always)]
+pub(crate) fn normalization<T: Real>(w: &[T; 12]) -> (T, T, T, T) {
+    let mut norm2 = w[0] * w[0];
+    for c in &w[1..] {
+        norm2 = norm2 + *c * *c;
+    }
+    let (zr, zi) = (w[8], w[9]);
+    let zeta = (zr * zr + zi * zi).sqrt();
+    let norm = norm2.sqrt();
+    let f = T::splat(1.0) / (zeta * norm);
+    (norm, zeta, zr * f, -zi * f)
+}
+
+/// A raw vector normalized as the paper prints it (unit 2-norm, Δζ real and positive: `w` times
+/// [`normalization`]'s phase); where Δζ is (nearly) zero, [`normalize`] picks another anchor. `None` where
+/// the formula cancels (`sound` false) or the vector is not finite.
+pub(crate) fn normalized(w: &[f64; 12], sound: bool) -> Option<Eigenvector> {
+    let (norm, zeta, pr, pi) = normalization(w);
+    if !(sound && norm.is_finite()) {
         return None;
     }
-    let v = Eigenvector::new(
-        Complex64::new(w[0], w[1]),
-        Complex64::new(w[2], w[3]),
-        Complex64::new(w[4], w[5]),
-        Complex64::new(w[6], w[7]),
-        Complex64::new(w[8], w[9]),
-        Complex64::new(w[10], w[11]),
-    );
-    normalize(&v)
+    if zeta > 1e-12 * norm {
+        let mut v = Eigenvector::from_fn(|k, _| {
+            let (a, b) = (w[2 * k], w[2 * k + 1]);
+            Complex64::new(a * pr - b * pi, a * pi + b * pr)
+        });
+        // Real by construction; clear what rounding leaves.
+        v[4].im = 0.0;
+        Some(v)
+    } else {
+        normalize(&Eigenvector::from_fn(|k, _| {
+            Complex64::new(w[2 * k], w[2 * k + 1])
+        }))
+    }
 }
 
 /// The exact solution of Eq. (1) by the structured path, or why it does not apply. Unvalidated input gives
@@ -815,7 +866,7 @@ const MAX_SCHUR_ITERATIONS_4: usize = 1_000;
 /// on `(u, v)` for a zero remainder of `P / (lambda^2 + u lambda + v)`. Converges quadratically whenever the
 /// factor and its cofactor share no root — in particular when the factor's own two roots coincide (a
 /// critically damped mode), where Newton on `P` itself is only linear. `None` when the steps do not shrink
-/// to rounding level (the test of the fast kernel's Newton polish: last step below [`STEP_TOLERANCE`] of
+/// to rounding level (the test of the fast kernel's iteration: last step below [`STEP_TOLERANCE`] of
 /// the factor's scale and contracted by [`CONTRACTION`] or at [`NOISE_FLOOR`]) or anything is not finite.
 ///
 /// With `P = (lambda^2 + q1 lambda + q0)(lambda^2 + u lambda + v) + r1 lambda + r0` and the cofactor
@@ -884,7 +935,7 @@ fn difference_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
 /// `|P(lambda)|` within its rounding bound (`RESIDUAL_BOUND eps sum |c_k| |lambda|^k`).
 fn residual_ok(c: &[f64; 4], l: Complex64) -> bool {
     let (pr, pi) = horner(c, l.re, l.im);
-    let bound = RESIDUAL_BOUND * f64::EPSILON * horner_scale(c, l.norm());
+    let bound = RESIDUAL_BOUND * f64::EPSILON * horner_scale(c, l.norm_sqr().sqrt());
     (pr * pr + pi * pi).sqrt() <= bound
 }
 
@@ -985,6 +1036,13 @@ pub fn block_eigenvalues(d: &Derivatives) -> Option<[Complex64; 4]> {
 /// identification would not be the generic path's); the two modes' undamped frequencies are within `1e-8`
 /// of each other (the identification is decided by rounding there); an eigenvector formula cancels.
 pub fn solve_polished(d: &Derivatives) -> Option<ExactSolution> {
+    let (phugoid, short_period) = polished_roots(d)?;
+    assemble(d, phugoid, short_period)
+}
+
+/// The roots of [`solve_polished`] without the eigenvectors, `(phugoid, short_period)`: every check but the
+/// eigenvector formula's (the batch computes the vectors of all its points in one vectorized pass).
+pub fn polished_roots(d: &Derivatives) -> Option<(Roots, Roots)> {
     let mut c = quartic(d);
     // c0 = R_g (R_z R_M,alpha - R_M R_z,alpha) with the difference of products formed without cancellation
     // (Kahan's fused-multiply-add form): a root near zero (statically near-neutral airplanes) is about
@@ -995,15 +1053,15 @@ pub fn solve_polished(d: &Derivatives) -> Option<ExactSolution> {
     if !c.iter().all(|x| x.is_finite()) {
         return None;
     }
-    if let Some(s) = closed_form_roots(&c).and_then(|ev| polish_from(d, &c, ev)) {
-        return Some(s);
+    if let Some(r) = closed_form_roots(&c).and_then(|ev| polish_from(&c, ev)) {
+        return Some(r);
     }
     let ev = block_eigenvalues(d)?;
-    polish_from(d, &c, ev)
+    polish_from(&c, ev)
 }
 
 /// The second tier from the starting roots `ev` (see [`solve_polished`]).
-fn polish_from(d: &Derivatives, c: &[f64; 4], ev: [Complex64; 4]) -> Option<ExactSolution> {
+fn polish_from(c: &[f64; 4], ev: [Complex64; 4]) -> Option<(Roots, Roots)> {
     if !ev.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
         return None;
     }
@@ -1035,9 +1093,11 @@ fn polish_from(d: &Derivatives, c: &[f64; 4], ev: [Complex64; 4]) -> Option<Exac
     let [p1, p2] = phugoid.both();
     let [s1, s2] = short_period.both();
     let polished = [p1, p2, s1, s2];
-    let start = [ph0.both(), sp0.both()].concat();
+    let ([a0, b0], [c0, d0]) = (ph0.both(), sp0.both());
+    let start = [a0, b0, c0, d0];
     for (l, l0) in polished.iter().zip(&start) {
-        let near = (l - l0).norm() <= 1e-4 * l.norm().max(l0.norm());
+        // Squared moduli (no hypot: this runs per point in the batch's second tier).
+        let near = (l - l0).norm_sqr() <= 1e-8 * l.norm_sqr().max(l0.norm_sqr());
         if !(residual_ok(&c, *l) && near) {
             return None;
         }
@@ -1052,7 +1112,7 @@ fn polish_from(d: &Derivatives, c: &[f64; 4], ev: [Complex64; 4]) -> Option<Exac
     if (wp - ws).abs() <= 1e-8 * ws {
         return None;
     }
-    assemble(d, phugoid, short_period)
+    Some((phugoid, short_period))
 }
 
 #[cfg(test)]
@@ -1114,12 +1174,13 @@ mod tests {
         ]);
         for d in [Derivatives::PAPER, critical] {
             let c = quartic(&d);
-            let closed = closed_form_roots(&c).and_then(|ev| polish_from(&d, &c, ev));
-            let schur = block_eigenvalues(&d).and_then(|ev| polish_from(&d, &c, ev));
+            let closed = closed_form_roots(&c).and_then(|ev| polish_from(&c, ev));
+            let schur = block_eigenvalues(&d).and_then(|ev| polish_from(&c, ev));
             let (Some(a), Some(b)) = (closed, schur) else {
                 panic!("both starts should pass: {closed:?} {schur:?}");
             };
-            for (x, y) in a.eigenvalues.iter().zip(&b.eigenvalues) {
+            let roots = |(p, s): (Roots, Roots)| [p.both(), s.both()].concat();
+            for (x, y) in roots(a).iter().zip(&roots(b)) {
                 assert!((x - y).norm() <= 1e-13 * y.norm(), "{x} vs {y}");
             }
         }

@@ -61,3 +61,25 @@ fn bit_identical_for_one_and_two_threads() {
     let c2 = pool(2).install(|| line.crossings(super::Event::Divergence).unwrap());
     assert_eq!(c1, c2);
 }
+
+#[test]
+fn six_eigenvalues_keep_both_roots_of_a_real_phugoid() {
+    // The paper's airplane with 17 times its speed damping: the phugoid is two distinct real roots, which
+    // the structured kernel answers; both must be among the six (not one root twice).
+    let mut d = crate::Derivatives::PAPER;
+    d.rx = -0.0125;
+    let ev = super::track::six_eigenvalues(&d).unwrap();
+    let reference = crate::exact::eigenvalues(&d).unwrap();
+    for r in reference {
+        let nearest = ev
+            .iter()
+            .map(|z| (z - r).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            nearest <= 1e-12 * r.norm().max(1e-3),
+            "{r} missing from {ev:?}"
+        );
+    }
+    let (ph, _) = crate::exact::identify_modes(&ev);
+    assert!(!ph.is_oscillatory(), "{ph:?}");
+}
