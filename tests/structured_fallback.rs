@@ -50,17 +50,17 @@ fn cases() -> Vec<(Fallback, Derivatives, &'static str)> {
         (
             Fallback::NoConvergence,
             d([
-                -0.0019759150846905007,
-                -0.015460432015264303,
-                3.551470831746039e-5,
-                0.007726309663883584,
-                0.0048943492993915,
-                -0.03094730788310878,
-                0.0004480596058840366,
-                -0.06362858355785893,
+                -0.00035206033002052367,
+                -0.001662774666852779,
+                -2.5542836375352504e-5,
+                0.0008298045489384593,
+                0.00024737726655668353,
+                -0.020120195489535662,
+                0.0008946842699610256,
+                -0.04379086225026726,
             ]),
-            "statically unstable: oscillatory phugoid among three small roots, the low-frequency \
-             quadratic no start for Bairstow's iteration",
+            "statically unstable: Bairstow's iteration converges from neither the low-frequency \
+             quadratic nor the dominant root",
         ),
         (
             Fallback::NoConvergence,
@@ -236,11 +236,14 @@ fn invalid_points_are_flagged_not_solved() {
     bad.rg = 0.0;
     let mut nan = Derivatives::PAPER;
     nan.rm_alpha = f64::NAN;
-    let points = [Derivatives::PAPER, bad, nan];
+    // R_g < 0 with finite values: the fast kernel could form roots, but the point is invalid.
+    let mut negative = Derivatives::PAPER;
+    negative.rg = -1e-3;
+    let points = [Derivatives::PAPER, bad, nan, negative];
     let cols: [Vec<f64>; 8] =
         std::array::from_fn(|j| points.iter().map(|d| d.to_array()[j]).collect());
     let view = DerivativeColumns::new(std::array::from_fn(|j| &cols[j][..])).unwrap();
-    let (mut re, mut im, mut st) = (vec![0.0; 3], vec![0.0; 3], vec![9u8; 3]);
+    let (mut re, mut im, mut st) = (vec![0.0; 4], vec![0.0; 4], vec![9u8; 4]);
     let out = ModeOutput {
         re: &mut re,
         im: &mut im,
@@ -253,11 +256,12 @@ fn invalid_points_are_flagged_not_solved() {
         [
             status::OSCILLATORY,
             status::INVALID_INPUT,
+            status::INVALID_INPUT,
             status::INVALID_INPUT
         ]
     );
-    assert!(re[1].is_nan() && im[2].is_nan());
-    assert_eq!(stats.by_status[usize::from(status::INVALID_INPUT)], 2);
+    assert!(re[1].is_nan() && im[2].is_nan() && re[3].is_nan());
+    assert_eq!(stats.by_status[usize::from(status::INVALID_INPUT)], 3);
     // Invalid input is not a fallback of the structured solver.
     assert_eq!(stats.fallbacks, 0);
 }

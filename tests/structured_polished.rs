@@ -104,8 +104,8 @@ fn cases() -> Vec<Case> {
             ],
         },
         Case {
-            why: "oscillatory phugoid, real short period with a divergent root, no start",
-            path: Path::Polished(Fallback::NoConvergence),
+            why: "statically unstable: oscillatory phugoid among three small roots (the dominant-root start)",
+            path: Path::Structured,
             x: [
                 -0.0019759150846905007,
                 -0.015460432015264303,
@@ -218,6 +218,25 @@ fn cases() -> Vec<Case> {
                 (-0.00016112313622040087239, 0.0),
                 (-0.012369451916630793898, 0.0),
                 (-0.017562087358551156469, 0.0),
+            ],
+        },
+        Case {
+            why: "statically unstable: neither start converges (second tier)",
+            path: Path::Polished(Fallback::NoConvergence),
+            x: [
+                -0.00035206033002052367,
+                -0.001662774666852779,
+                -2.5542836375352504e-5,
+                0.0008298045489384593,
+                0.00024737726655668353,
+                -0.020120195489535662,
+                0.0008946842699610256,
+                -0.04379086225026726,
+            ],
+            reference: &[
+                (0.0028711400275201811653, 0.0),
+                (-0.0015052022279012697683, 0.0025991935422454915191),
+                (-0.064123853641541085898, 0.0),
             ],
         },
     ]

@@ -191,7 +191,8 @@ impl<'a> DerivativeColumns<'a> {
         Self::new(self.columns()).map(|_| ())
     }
 
-    fn range(&self, start: usize, end: usize) -> Self {
+    /// Points `start..end`. Panics if `end > len()` or `start > end`.
+    pub fn range(&self, start: usize, end: usize) -> Self {
         Self::from_columns(self.columns().map(|c| &c[start..end]))
     }
 }
@@ -536,29 +537,62 @@ fn kernel_pass_inline(
             };
         }
     };
+    let mut again = Vec::new();
+    let mut write_lanes = |index: &dyn Fn(usize) -> usize,
+                           k: KernelRoots<Lanes<LANES>>,
+                           mut again: Option<&mut Vec<usize>>| {
+        for l in 0..LANES {
+            let r = KernelRoots {
+                ph_re: k.ph_re.0[l],
+                ph_im: k.ph_im.0[l],
+                ph_re2: k.ph_re2.0[l],
+                sp_re: k.sp_re.0[l],
+                sp_im: k.sp_im.0[l],
+                sp_re2: k.sp_re2.0[l],
+                reason: k.reason.0[l],
+            };
+            let i = index(l);
+            match again.as_deref_mut() {
+                Some(again) => {
+                    if structured::needs_dominant_start(r.reason) {
+                        again.push(i);
+                    }
+                    write(i, r);
+                }
+                // The second start's answer is taken only where it answers (as `structured::kernel` does).
+                None if r.reason == 0.0 => write(i, r),
+                None => {}
+            }
+        }
+    };
     for i0 in (0..full).step_by(LANES) {
         let x = lanes_at(cols, i0);
         let k = if polish_sp {
-            structured::kernel_lanes::<Lanes<LANES>, true>(&x)
+            structured::kernel_lanes::<Lanes<LANES>, true, false>(&x)
         } else {
-            structured::kernel_lanes::<Lanes<LANES>, false>(&x)
+            structured::kernel_lanes::<Lanes<LANES>, false, false>(&x)
         };
-        for l in 0..LANES {
-            write(
-                i0 + l,
-                KernelRoots {
-                    ph_re: k.ph_re.0[l],
-                    ph_im: k.ph_im.0[l],
-                    ph_re2: k.ph_re2.0[l],
-                    sp_re: k.sp_re.0[l],
-                    sp_im: k.sp_im.0[l],
-                    sp_re2: k.sp_re2.0[l],
-                    reason: k.reason.0[l],
-                },
-            );
-        }
+        write_lanes(&|l| i0 + l, k, Some(&mut again));
     }
-    for i in full..n {
+    // The points the low-frequency start left unconverged, gathered so that the second start runs on full
+    // lane groups (a few percent of the points, not the groups that contain them).
+    let gathered = again.len() - again.len() % LANES;
+    let c = cols.columns();
+    for g in again[..gathered].chunks_exact(LANES) {
+        let x: [Lanes<LANES>; 8] =
+            std::array::from_fn(|j| Lanes(std::array::from_fn(|l| c[j][g[l]])));
+        let k = if polish_sp {
+            structured::kernel_lanes::<Lanes<LANES>, true, true>(&x)
+        } else {
+            structured::kernel_lanes::<Lanes<LANES>, false, true>(&x)
+        };
+        write_lanes(&|l| g[l], k, None);
+    }
+    // The rest one by one: `structured::kernel` tries both starts.
+    for &i in again[gathered..]
+        .iter()
+        .chain(&(full..n).collect::<Vec<_>>())
+    {
         let k = if polish_sp {
             structured::kernel::<true>(&cols.array(i))
         } else {

@@ -126,7 +126,7 @@ pub enum Fallback {
     /// The two factors' undamped frequencies (or, with four real roots, the magnitudes that pair them) are
     /// equal to rounding, or the polished factors do not multiply back to the quartic.
     RootsClose = 4,
-    /// A value is not finite (overflow, or non-finite input).
+    /// A value is not finite (overflow), or the input is invalid (a derivative not finite, `R_g <= 0`).
     NonFinite = 5,
     /// The closed-form eigenvector cancels to (nearly) zero.
     DegenerateVector = 6,
@@ -513,8 +513,8 @@ impl<T: Real> Factor<T> {
 /// steps goes to the second tier). A lane's result depends on its own inputs only (a lane that had
 /// converged keeps its first result), so that lane groups, chunk sizes and thread counts change nothing.
 #[inline(always)]
-fn converge<T: Real>(c: &[T; 4], u: T, v: T) -> (Factor<T>, T::Mask) {
-    let f = Factor::start(u, v).steps::<PHUGOID_ITERATIONS>(c);
+fn converge<T: Real, const N: usize>(c: &[T; 4], u: T, v: T) -> (Factor<T>, T::Mask) {
+    let f = Factor::start(u, v).steps::<N>(c);
     let (ok, promising) = f.test();
     if T::all(ok | !promising) {
         return (f, ok);
@@ -583,31 +583,89 @@ pub(crate) struct KernelRoots<T> {
     pub reason: T,
 }
 
-/// The structured solve of one airplane.
+/// The structured solve of one airplane: [`kernel_lanes`] from the low-frequency quadratic and, where that
+/// does not converge, from the dominant root (the batch does the same, the second start over the gathered
+/// points that need it).
 #[inline(always)]
 pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots<f64> {
-    kernel_lanes::<f64, POLISH_SP>(x)
+    let k = kernel_lanes::<f64, POLISH_SP, false>(x);
+    if needs_dominant_start(k.reason) {
+        let d = kernel_lanes::<f64, POLISH_SP, true>(x);
+        if d.reason == 0.0 {
+            return d;
+        }
+    }
+    k
+}
+
+/// Whether a point the kernel declined with `reason` (from the low-frequency start) is worth the second
+/// start, from the dominant root.
+#[inline(always)]
+pub(crate) fn needs_dominant_start(reason: f64) -> bool {
+    reason == f64::from(Fallback::NoConvergence.code())
+}
+
+/// Real Newton steps on the quartic for each of the two real roots of [`dominant_start`].
+pub const DOMINANT_ITERATIONS: usize = 6;
+
+/// Bairstow steps from [`dominant_start`], on the factor and on its deflated cofactor (the large roots
+/// deflated first, so the cofactor starts less accurate than in the low-frequency route).
+pub const DOMINANT_BAIRSTOW_ITERATIONS: usize = 8;
+
+/// The second start, for a statically unstable airplane whose phugoid lies among three small roots (where
+/// the low-frequency quadratic is no model of the small roots): the factor of the dominant real root `r4`
+/// (real Newton on `P` from `-c3`; it is well apart from the rest) and the small real root `r3` beside the
+/// phugoid (real Newton on `P` from `-c0 / c1`, the root of the linear terms; of opposite sign to `r4`
+/// when `c0 < 0`). The iteration then converges to the short-period factor and the phugoid is its
+/// cofactor, polished too. Of the generated airplanes the low-frequency start leaves unconverged, this
+/// start answers about 98%.
+#[inline(always)]
+fn dominant_start<T: Real>(c: &[T; 4]) -> (T, T) {
+    let [c3, c2, c1, c0] = *c;
+    let newton = |mut x: T| {
+        for _ in 0..DOMINANT_ITERATIONS {
+            let p = (((x + c3) * x + c2) * x + c1) * x + c0;
+            let dp = ((T::splat(4.0) * x + T::splat(3.0) * c3) * x + T::splat(2.0) * c2) * x + c1;
+            x = x - p / dp;
+        }
+        x
+    };
+    let (r4, r3) = (newton(-c3), newton(-c0 / c1));
+    (-(r3 + r4), r3 * r4)
 }
 
 /// The structured solve, `x = Derivatives::to_array()` (lane-wise), in straight-line code: no early exit,
 /// selects instead of branches (the one branch, the extra Bairstow steps, changes no lane's result).
 ///
-/// `POLISH_SP = false` skips the Bairstow polish of the short-period factor (the phugoid-only batch needs
-/// the short period only for the separation and identification tests, which the deflated factor gives
-/// well enough).
+/// `POLISH_SP = false` skips the Bairstow polish of the short-period factor where the modes are well
+/// separated (the phugoid-only batch needs the short period only for the separation and identification
+/// tests, which the deflated factor gives well enough). `DOMINANT` starts from [`dominant_start`] instead
+/// of the low-frequency quadratic.
 #[inline(always)]
-pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> KernelRoots<T> {
+pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const DOMINANT: bool>(
+    x: &[T; 8],
+) -> KernelRoots<T> {
     let c = quartic_lanes(x);
     let zero = T::splat(0.0);
     let sep = T::splat(SEPARATION);
 
     // The phugoid factor from the low-frequency quadratic c2 l^2 + c1 l + c0 (the quartic's two
-    // high-order terms dropped: relative error of order (omega_ph / omega_sp)^2), polished by Bairstow.
-    let inv_c2 = T::splat(1.0) / c[1];
-    let (u0, v0) = (c[2] * inv_c2, c[3] * inv_c2);
+    // high-order terms dropped: relative error of order (omega_ph / omega_sp)^2), polished by Bairstow;
+    // or, with `DOMINANT`, the short-period factor from [`dominant_start`] (the identification below then
+    // swaps the two).
+    let (u0, v0) = if DOMINANT {
+        dominant_start(&c)
+    } else {
+        let inv_c2 = T::splat(1.0) / c[1];
+        (c[2] * inv_c2, c[3] * inv_c2)
+    };
     let start_ok = u0.finite() & v0.finite();
     let (u0, v0) = (T::select(start_ok, u0, zero), T::select(start_ok, v0, zero));
-    let (ph, ph_converged) = converge(&c, u0, v0);
+    let (ph, ph_converged) = if DOMINANT {
+        converge::<T, DOMINANT_BAIRSTOW_ITERATIONS>(&c, u0, v0)
+    } else {
+        converge::<T, PHUGOID_ITERATIONS>(&c, u0, v0)
+    };
 
     // The short-period factor by deflation, P = (l^2 + u l + v)(l^2 + q1 l + q0) (the small roots
     // deflated first: the stable order).
@@ -629,7 +687,11 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> Kernel
     // (As for the extra steps: only the lanes that need the polish take its result.)
     let needs_polish = !well & ph_converged;
     let (sp_u, sp_v, sp_converged) = if POLISH_SP || !T::all(!needs_polish) {
-        let f = Factor::start(q1, q0).steps::<SHORT_PERIOD_ITERATIONS>(&c);
+        let f = if DOMINANT {
+            Factor::start(q1, q0).steps::<DOMINANT_BAIRSTOW_ITERATIONS>(&c)
+        } else {
+            Factor::start(q1, q0).steps::<SHORT_PERIOD_ITERATIONS>(&c)
+        };
         let ok = f.converged();
         if POLISH_SP {
             (f.u, f.v, ok)
@@ -711,6 +773,13 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool>(x: &[T; 8]) -> Kernel
     reason = T::select(start_ok, reason, code(Fallback::NoStartingPoint));
     let c_finite = c[0].finite() & c[1].finite() & c[2].finite() & c[3].finite();
     reason = T::select(c_finite, reason, code(Fallback::NonFinite));
+    // Input the caller has not validated (a derivative not finite, or R_g <= 0) is never answered here:
+    // the batch then validates the point and reports it invalid.
+    let mut valid = zero.lt(x[3]);
+    for v in x {
+        valid = valid & v.finite();
+    }
+    reason = T::select(valid, reason, code(Fallback::NonFinite));
     KernelRoots {
         ph_re,
         ph_im,
