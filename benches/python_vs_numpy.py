@@ -3,6 +3,12 @@
 
     python benches/python_vs_numpy.py                 # 10^5 and 10^6 points
     python benches/python_vs_numpy.py --sizes 1e5 1e6 1e7
+    cargo run --release --example generate_airplanes      # writes target/airplanes.npy
+    python benches/python_vs_numpy.py --airplanes target/airplanes.npy
+
+Airplanes: by default the paper's airplane with every derivative scaled log-uniformly in [1/2, 2]; with
+``--airplanes FILE`` the Rust benches' generated airplanes (``phugoid_suite::generate``: general aviation to
+transports, low static margin, statically unstable, divergent, raw derivative sets), repeated to fill N.
 
 Baselines, written here with numpy:
 - the exact solution: batched ``numpy.linalg.eig`` on the (N, 6, 6) matrices of Eq. (1), with eigenvectors,
@@ -47,6 +53,13 @@ def airplanes(n: int, seed: int = 1) -> dict[str, np.ndarray]:
     for k, v in PAPER.items():
         out[k] = rng.uniform(-1e-4, 1e-4, n) if k == "rm" else v * np.exp(rng.uniform(-np.log(2), np.log(2), n))
     return out
+
+
+def load_airplanes(path: str, n: int) -> dict[str, np.ndarray]:
+    """The first ``n`` airplanes of a ``generate_airplanes`` file (repeated when it has fewer), as columns."""
+    a = np.load(path)
+    rows = np.resize(np.arange(len(a)), n)
+    return {k: np.ascontiguousarray(a[rows, j]) for j, k in enumerate(PAPER)}
 
 
 def matrices(d: dict[str, np.ndarray], s: slice) -> np.ndarray:
@@ -112,13 +125,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", nargs="+", type=float, default=[1e5, 1e6])
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--airplanes", help="a .npy file of generated airplanes (cargo run --example generate_airplanes)")
     args = ap.parse_args()
     print(f"# phugoid {phugoid.__version__}, numpy {np.__version__}, Python {platform.python_version()}, "
-          f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+          f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}, "
+          f"airplanes: {args.airplanes or 'paper airplane scaled in [1/2, 2]'}")
     for size in args.sizes:
         n = int(size)
         reps = max(1, args.repeats if n <= 1_000_000 else 1)
-        d = airplanes(n)
+        d = load_airplanes(args.airplanes, n) if args.airplanes else airplanes(n)
         print(f"\n## N = {n:.0e} points (best of {reps})")
         runs = [numpy_eig(d, True) for _ in range(reps)]
         t_eig = (min(r[0][0] for r in runs), min(r[0][1] for r in runs))

@@ -106,6 +106,10 @@ struct Batch {
 /// Validate and evaluate every point: the columns of the core's structure-of-arrays entry point
 /// ([`form::Soa`]), [`batch::exact_modes`] or [`batch::approx_phugoid`], then the upper-half-plane eigenvalue
 /// (NaN unless oscillatory), in 1/s when asked.
+///
+/// Chunk by chunk ([`parallel::CHUNK`] points): the core writes its roots into small buffers that stay in
+/// cache and its eigenvectors straight into the array handed to numpy, and the outputs are allocated zeroed
+/// (mapped as they are first written), so that each output byte is written once.
 fn run_batch(
     inputs: &Inputs<'_>,
     form: &Form,
@@ -122,88 +126,111 @@ fn run_batch(
     let cols = soa
         .columns()
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let mut re = vec![0.0; n];
-    let mut im = vec![0.0; n];
-    let mut st = vec![0u8; n];
-    let mut vec = vectors.then(|| vec![NAN; 6 * n]);
-    let options = BatchOptions {
-        // Inside our own pool (or the global one) the core's "global pool" is the installed one.
-        threads: serial.then_some(1),
-        ..BatchOptions::default()
-    };
-    let out = ModeOutput {
-        re: &mut re,
-        im: &mut im,
-        status: &mut st,
-        vector: vec.as_deref_mut(),
-    };
-    let done = match (method, mode) {
-        (Method::Exact, ExactMode::ShortPeriod) => {
-            let (mut pr, mut pi, mut ps) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
-            let ph = ModeOutput {
-                re: &mut pr,
-                im: &mut pi,
-                status: &mut ps,
-                vector: None,
-            };
-            batch::exact_modes(&cols, ph, Some(out), &options)
-        }
-        (Method::Exact, ExactMode::Phugoid) => batch::exact_phugoid(&cols, out, &options),
-        (m, _) => batch::approx_phugoid(m, &cols, soa.cd_over_cl(), out, &options),
-    };
-    done.map_err(|e| PyValueError::new_err(e.to_string()))?;
-    // The core marks invalid points; the first one is reported with its argument, value and index.
-    if let Some(i) = st.iter().position(|&s| s == status::INVALID_INPUT) {
-        return Err(match form.model(inputs, i) {
-            Err(e) => inputs.locate(i, &e),
-            Ok(_) => PyValueError::new_err(format!("point {i}: invalid input")),
-        });
-    }
-    let mut ev = vec![NAN; n];
-    let mut unit = vec![(); n];
     let scales = soa.scales();
     let cd_over_cl = soa.cd_over_cl();
-    parallel::for_chunks(
-        &mut ev,
-        &mut unit,
-        1,
-        &mut st,
-        serial,
-        |start, ev, _, st| {
-            for (j, (e, s)) in ev.iter_mut().zip(st.iter()).enumerate() {
-                let i = start + j;
-                // C_D/C_L is checked even where the method does not use it: a NaN input is an error.
-                if let Some(r) = cd_over_cl {
-                    phugoid_core::error::finite("derivatives.cd_over_cl", r[i])
-                        .map_err(|e| (i, e))?;
-                }
-                let scale = match scales {
-                    Some((v, c)) => Some(
-                        ReferenceScales::new(MetersPerSecond(v[i]), Meters(c[i]))
-                            .map_err(|e| (i, e))?,
-                    ),
-                    None => None,
+    let chunk = |start: usize,
+                 ev: &mut [Complex64],
+                 vector: Option<&mut [Complex64]>,
+                 st: &mut [u8]|
+     -> Result<(), (usize, PyErr)> {
+        let m = ev.len();
+        let end = start + m;
+        let sub = cols.range(start, end);
+        let (mut re, mut im) = (vec![0.0; m], vec![0.0; m]);
+        let out = ModeOutput {
+            re: &mut re,
+            im: &mut im,
+            status: st,
+            vector,
+        };
+        let options = BatchOptions {
+            threads: Some(1),
+            chunk_size: m.max(1),
+        };
+        let done = match (method, mode) {
+            (Method::Exact, ExactMode::ShortPeriod) => {
+                let (mut pr, mut pi, mut ps) = (vec![0.0; m], vec![0.0; m], vec![0u8; m]);
+                let ph = ModeOutput {
+                    re: &mut pr,
+                    im: &mut pi,
+                    status: &mut ps,
+                    vector: None,
                 };
-                if *s == status::OSCILLATORY {
-                    let l = Complex64::new(re[i], im[i]);
-                    *e = match (per_second, scale) {
-                        (true, Some(sc)) => sc.per_second(PerTau(l)).0,
-                        _ => l,
-                    };
+                batch::exact_modes(&sub, ph, Some(out), &options)
+            }
+            (Method::Exact, ExactMode::Phugoid) => batch::exact_phugoid(&sub, out, &options),
+            (approximation, _) => {
+                let r = cd_over_cl.map(|r| &r[start..end]);
+                batch::approx_phugoid(approximation, &sub, r, out, &options)
+            }
+        };
+        done.map_err(|e| (start, PyValueError::new_err(e.to_string())))?;
+        for (j, (e, s)) in ev.iter_mut().zip(st.iter()).enumerate() {
+            let i = start + j;
+            // The core marks invalid points; the first one is reported with its argument, value and index.
+            if *s == status::INVALID_INPUT {
+                return Err((
+                    i,
+                    match form.model(inputs, i) {
+                        Err(e) => inputs.locate(i, &e),
+                        Ok(_) => PyValueError::new_err(format!("point {i}: invalid input")),
+                    },
+                ));
+            }
+            // C_D/C_L is checked even where the method does not use it: a NaN input is an error.
+            if let Some(r) = cd_over_cl {
+                phugoid_core::error::finite("derivatives.cd_over_cl", r[i])
+                    .map_err(|e| (i, inputs.locate(i, &e)))?;
+            }
+            let scale = match scales {
+                Some((v, c)) => Some(
+                    ReferenceScales::new(MetersPerSecond(v[i]), Meters(c[i]))
+                        .map_err(|e| (i, inputs.locate(i, &e)))?,
+                ),
+                None => None,
+            };
+            *e = if *s == status::OSCILLATORY {
+                let l = Complex64::new(re[j], im[j]);
+                match (per_second, scale) {
+                    (true, Some(sc)) => sc.per_second(PerTau(l)).0,
+                    _ => l,
+                }
+            } else {
+                NAN
+            };
+        }
+        Ok(())
+    };
+    // Zeroed allocations: the operating system maps zero pages lazily, so nothing is written twice.
+    let mut ev: Vec<Complex64> = bytemuck::zeroed_vec(n);
+    let mut st = vec![0u8; n];
+    let mut vec = None;
+    let result = if vectors {
+        let mut v: Vec<Complex64> = bytemuck::zeroed_vec(6 * n);
+        let r = parallel::for_chunks(&mut ev, &mut v, 6, &mut st, serial, |start, ev, v, st| {
+            chunk(start, ev, Some(&mut *v), st)?;
+            // The core gives the vector of a real pair's dominant root too; the array convention is NaN.
+            for (k, &s) in st.iter().enumerate() {
+                if s != status::OSCILLATORY {
+                    v[6 * k..6 * k + 6].fill(NAN);
                 }
             }
             Ok(())
-        },
-    )
-    .map_err(|(i, e)| inputs.locate(i, &e))?;
-    if let Some(v) = vec.as_mut() {
-        // The core gives the vector of a real pair's dominant root too; the array convention is NaN there.
-        for (k, &s) in st.iter().enumerate() {
-            if s != status::OSCILLATORY {
-                v[6 * k..6 * k + 6].fill(NAN);
-            }
-        }
-    }
+        });
+        vec = Some(v);
+        r
+    } else {
+        let mut unit = vec![(); n];
+        parallel::for_chunks(
+            &mut ev,
+            &mut unit,
+            1,
+            &mut st,
+            serial,
+            |start, ev, _, st| chunk(start, ev, None, st),
+        )
+    };
+    result.map_err(|(_, e)| e)?;
     Ok(Batch {
         ev,
         vectors: vec,
