@@ -203,10 +203,12 @@ fn run_batch(
     };
     // Zeroed allocations: the operating system maps zero pages lazily, so nothing is written twice.
     let mut ev: Vec<Complex64> = bytemuck::zeroed_vec(n);
+    huge_pages(&mut ev);
     let mut st = vec![0u8; n];
     let mut vec = None;
     let result = if vectors {
         let mut v: Vec<Complex64> = bytemuck::zeroed_vec(6 * n);
+        huge_pages(&mut v);
         let r = parallel::for_chunks(&mut ev, &mut v, 6, &mut st, serial, |start, ev, v, st| {
             chunk(start, ev, Some(&mut *v), st)?;
             // The core gives the vector of a real pair's dominant root too; the array convention is NaN.
@@ -236,6 +238,33 @@ fn run_batch(
         vectors: vec,
         status: st,
     })
+}
+
+/// Ask Linux to back a large output buffer with transparent huge pages (`madvise(MADV_HUGEPAGE)`, where
+/// the system leaves THP to the program): first writes into fresh memory then fault once per 2 MiB instead of
+/// once per 4 KiB, which is most of the cost of writing a large output once, and faults from two threads
+/// stop contending for the process's page tables. Advice only: any failure leaves normal pages.
+fn huge_pages<T>(buf: &mut [T]) {
+    #[cfg(target_os = "linux")]
+    {
+        const HUGE: usize = 2 << 20;
+        let bytes = std::mem::size_of_val(buf);
+        if bytes < 4 * HUGE {
+            return;
+        }
+        let start = buf.as_mut_ptr() as usize;
+        let first = start.next_multiple_of(HUGE);
+        let end = (start + bytes) / HUGE * HUGE;
+        if end > first {
+            // SAFETY: the range lies inside `buf`, which this function borrows mutably; MADV_HUGEPAGE changes
+            // how pages are backed, never their contents.
+            unsafe {
+                libc::madvise(first as *mut libc::c_void, end - first, libc::MADV_HUGEPAGE);
+            }
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = buf;
 }
 
 /// The array functions' common path: read the inputs (with the GIL), then broadcast, convert and run the
