@@ -176,3 +176,27 @@ fn batch_matches_the_single_solve_for_any_threads_and_chunks() {
         }
     }
 }
+
+#[test]
+fn weakly_speed_coupled_short_period_vector_is_at_rounding_level() {
+    // Found by tests/properties.rs: R_z and R_M small, R_x = R_x,alpha = 0, so the short-period roots lie
+    // within 1e-4 of the roots of D(lambda) and v = D(lambda) cancels (residual 2e-12 with it); row 1 gives
+    // v without the cancellation.
+    let d = Derivatives::from_array([
+        0.0,
+        -0.00022296296661674742,
+        6.790730285514545e-5,
+        0.0001,
+        0.0,
+        -0.14537811802605133,
+        -0.04818447457651093,
+        -0.609003578767192,
+    ]);
+    let s = structured::solve(&d).expect("the kernel answers this airplane");
+    let a = system_matrix(&d);
+    for m in [s.phugoid, s.short_period] {
+        let v = m.eigenvector.unwrap();
+        let r = relative_residual(&a, m.roots.dominant(), &v);
+        assert!(r < 1e-14, "{:?}: residual {r:e}", m.roots);
+    }
+}

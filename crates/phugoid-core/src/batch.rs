@@ -31,7 +31,7 @@
 
 use crate::approx::{self, Method};
 use crate::error::InputError;
-use crate::exact::structured::{KernelRoots, Lanes, Real};
+use crate::exact::structured::{KernelRoots, Lanes, Real, Stage};
 use crate::exact::{self, structured, Fallback};
 use crate::mode::{ModeSolution, Roots};
 use crate::system::Eigenvector;
@@ -504,6 +504,16 @@ simd_dispatch! {
         => vectors
 }
 
+/// One kernel stage over a lane group.
+#[inline(always)]
+fn lane_stage(polish_sp: bool, stage: Stage, x: &[Lanes<LANES>; 8]) -> KernelRoots<Lanes<LANES>> {
+    if polish_sp {
+        structured::kernel_stage::<Lanes<LANES>, true>(stage, x)
+    } else {
+        structured::kernel_stage::<Lanes<LANES>, false>(stage, x)
+    }
+}
+
 // Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
@@ -537,10 +547,14 @@ fn kernel_pass_inline(
             };
         }
     };
-    let mut again = Vec::new();
-    let mut write_lanes = |index: &dyn Fn(usize) -> usize,
-                           k: KernelRoots<Lanes<LANES>>,
-                           mut again: Option<&mut Vec<usize>>| {
+    // Stage 1 for every point; the points it declines with a reason a later stage retries are gathered
+    // (per stage) and run again in full lane groups; what is left over runs one by one. (The kernel is
+    // called here, not in a closure: a closure would not be compiled with this function's target features.)
+    let mut retry: Vec<usize> = Vec::new();
+    let mut put = |stage: Stage,
+                   index: &dyn Fn(usize) -> usize,
+                   k: KernelRoots<Lanes<LANES>>,
+                   retry: &mut Vec<usize>| {
         for l in 0..LANES {
             let r = KernelRoots {
                 ph_re: k.ph_re.0[l],
@@ -552,53 +566,41 @@ fn kernel_pass_inline(
                 reason: k.reason.0[l],
             };
             let i = index(l);
-            match again.as_deref_mut() {
-                Some(again) => {
-                    if structured::needs_dominant_start(r.reason) {
-                        again.push(i);
-                    }
-                    write(i, r);
-                }
-                // The second start's answer is taken only where it answers (as `structured::kernel` does).
-                None if r.reason == 0.0 => write(i, r),
-                None => {}
+            if stage.retry(r.reason).is_some() {
+                retry.push(i);
+            }
+            // As `structured::kernel`: a failed dominant-root stage keeps the reason before it.
+            if r.reason == 0.0 || stage != Stage::Dominant {
+                write(i, r);
             }
         }
     };
     for i0 in (0..full).step_by(LANES) {
-        let x = lanes_at(cols, i0);
-        let k = if polish_sp {
-            structured::kernel_lanes::<Lanes<LANES>, true, false>(&x)
-        } else {
-            structured::kernel_lanes::<Lanes<LANES>, false, false>(&x)
-        };
-        write_lanes(&|l| i0 + l, k, Some(&mut again));
+        let k = lane_stage(polish_sp, Stage::Fast, &lanes_at(cols, i0));
+        put(Stage::Fast, &|l| i0 + l, k, &mut retry);
     }
-    // The points the low-frequency start left unconverged, gathered so that the second start runs on full
-    // lane groups (a few percent of the points, not the groups that contain them).
-    let gathered = again.len() - again.len() % LANES;
     let c = cols.columns();
-    for g in again[..gathered].chunks_exact(LANES) {
-        let x: [Lanes<LANES>; 8] =
-            std::array::from_fn(|j| Lanes(std::array::from_fn(|l| c[j][g[l]])));
-        let k = if polish_sp {
-            structured::kernel_lanes::<Lanes<LANES>, true, true>(&x)
-        } else {
-            structured::kernel_lanes::<Lanes<LANES>, false, true>(&x)
-        };
-        write_lanes(&|l| g[l], k, None);
+    let mut single: Vec<(usize, Stage)> = (full..n).map(|i| (i, Stage::Fast)).collect();
+    for stage in [Stage::Thorough, Stage::Dominant] {
+        let points = std::mem::take(&mut retry);
+        let gathered = points.len() - points.len() % LANES;
+        for g in points[..gathered].chunks_exact(LANES) {
+            let x = std::array::from_fn(|j| Lanes(std::array::from_fn(|l| c[j][g[l]])));
+            let k = lane_stage(polish_sp, stage, &x);
+            put(stage, &|l| g[l], k, &mut retry);
+        }
+        single.extend(points[gathered..].iter().map(|&i| (i, stage)));
     }
-    // The rest one by one: `structured::kernel` tries both starts.
-    for &i in again[gathered..]
-        .iter()
-        .chain(&(full..n).collect::<Vec<_>>())
-    {
+    // The rest one by one, each from the stage it has reached, through the stages after it.
+    for (i, from) in single {
         let k = if polish_sp {
-            structured::kernel::<true>(&cols.array(i))
+            structured::kernel_from::<true>(&cols.array(i), from)
         } else {
-            structured::kernel::<false>(&cols.array(i))
+            structured::kernel_from::<false>(&cols.array(i), from)
         };
-        write(i, k);
+        if let Some(k) = k {
+            write(i, k);
+        }
     }
 }
 

@@ -28,8 +28,10 @@
 //! v = D(lambda),   alpha = R_z (lambda - R_M,q) + R_M,   q = R_M (lambda - R_z,alpha) + R_z R_M,alpha.
 //! ```
 //!
-//! Row 1 is then satisfied exactly when `P(lambda) = 0` (its residual is `P(lambda) / lambda`). The vector is
-//! normalized by [`crate::system::normalize`], as the generic path does.
+//! Row 1 is then satisfied exactly when `P(lambda) = 0` (its residual is `P(lambda) / lambda`). Where
+//! `D(lambda)` cancels (a short-period root near a root of `D`: weak coupling to the speed), row 1 gives
+//! `v = (R_x,alpha alpha - R_g theta) / (lambda - R_x)` instead, the same at an eigenvalue and without the
+//! cancellation. The vector is normalized as the paper prints it (unit 2-norm, Δζ real and positive).
 //!
 //! # The roots
 //! The roots are found as two real quadratic factors `P = (lambda^2 + u lambda + v)(lambda^2 + q1 lambda +
@@ -43,9 +45,10 @@
 //! short-period factor is the deflated quartic (the small roots deflated first: the stable order),
 //! polished by the same iteration when both modes are wanted or the modes are not well separated.
 //!
-//! The iteration is straight-line code over lanes of airplanes (selects, not branches): a fixed number of
-//! steps, [`EXTRA_ITERATIONS`] more for the lanes still converging, the short-period polish for the lanes
-//! that need it; a lane's result depends on its own inputs only.
+//! The iteration is straight-line code over lanes of airplanes (selects, not branches) with a fixed number of
+//! steps, in [`Stage`]s: a short first stage for every airplane, then, only for the airplanes it declines
+//! (gathered into full lane groups by the batch), more steps with the short-period factor polished, then a
+//! start from the dominant root; a point's result depends on its own inputs only.
 //!
 //! The phugoid is the factor of lower undamped frequency `sqrt|v|` (the iteration may have found the other
 //! one where the modes are close) and, with four real roots, the pair of smaller magnitude, as in
@@ -75,20 +78,15 @@ use crate::Derivatives;
 use num_complex::Complex64;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-/// Bairstow steps on the phugoid factor from the low-frequency quadratic, for every airplane. The start is
-/// off by about `(omega_ph / omega_sp)^2` (1e-4 for a conventional airplane), so quadratic convergence
-/// reaches rounding level in three; the others are the convergence test and margin for starts some
-/// percent off (without them about 9% of the generated airplanes would need [`EXTRA_ITERATIONS`]).
-pub const PHUGOID_ITERATIONS: usize = 5;
+/// Bairstow steps on the phugoid factor from the low-frequency quadratic in the first stage, for every
+/// airplane ([`Stage::Fast`]). The start is off by about `(omega_ph / omega_sp)^2` (1e-4 for a
+/// conventional airplane), so quadratic convergence reaches rounding level in three; the fourth is the
+/// convergence test. What has not converged is retried by [`Stage::Thorough`].
+pub const PHUGOID_ITERATIONS: usize = 4;
 
-/// Further Bairstow steps for the airplanes (lane-wise) whose phugoid factor has not converged after
-/// [`PHUGOID_ITERATIONS`] but is converging (last step below [`PROMISING`]).
-pub const EXTRA_ITERATIONS: usize = 4;
-
-/// A last step below this fraction of the factor's scale is worth [`EXTRA_ITERATIONS`] more; above it the
-/// iteration has not found the basin of a factor (three comparable small roots: statically unstable
-/// airplanes) and the second tier answers.
-pub const PROMISING: f64 = 1e-2;
+/// Bairstow steps of [`Stage::Thorough`] (from the same start: modes less well separated, a start some
+/// percent off).
+pub const THOROUGH_ITERATIONS: usize = 9;
 
 /// Bairstow steps polishing the short-period factor from the deflated quartic (already accurate to about
 /// the phugoid factor's relative error times the mode separation).
@@ -474,12 +472,6 @@ impl<T: Real> Factor<T> {
     /// weighted by the final scale, `du^2 m^2 + dv^2` against `m^4`, which needs no division.
     #[inline(always)]
     fn converged(&self) -> T::Mask {
-        self.test().0
-    }
-
-    /// [`Factor::converged`], and whether the last step is below [`PROMISING`] of the factor's scale.
-    #[inline(always)]
-    fn test(&self) -> (T::Mask, T::Mask) {
         let m2 = self.v.abs().max(T::splat(0.25) * self.u * self.u);
         let m4 = m2 * m2;
         let last = self.du * self.du * m2 + self.dv * self.dv;
@@ -487,46 +479,8 @@ impl<T: Real> Factor<T> {
         let small = last.le(T::splat(STEP_TOLERANCE * STEP_TOLERANCE) * m4);
         let contracted = last.le(T::splat(CONTRACTION * CONTRACTION) * before);
         let noise = last.le(T::splat(NOISE_FLOOR * NOISE_FLOOR) * m4);
-        let finite = self.u.finite() & self.v.finite();
-        (
-            small & (contracted | noise) & finite,
-            last.le(T::splat(PROMISING * PROMISING) * m4) & finite,
-        )
+        small & (contracted | noise) & self.u.finite() & self.v.finite()
     }
-
-    /// Lane-wise `if mask { a } else { b }`.
-    #[inline(always)]
-    fn select(mask: T::Mask, a: Self, b: Self) -> Self {
-        Self {
-            u: T::select(mask, a.u, b.u),
-            v: T::select(mask, a.v, b.v),
-            du: T::select(mask, a.du, b.du),
-            dv: T::select(mask, a.dv, b.dv),
-            du_before: T::select(mask, a.du_before, b.du_before),
-            dv_before: T::select(mask, a.dv_before, b.dv_before),
-        }
-    }
-}
-
-/// [`PHUGOID_ITERATIONS`] Bairstow steps from `(u, v)`, and [`EXTRA_ITERATIONS`] more for the lanes whose
-/// convergence test failed with a last step below [`PROMISING`], when any did (a lane still taking large
-/// steps goes to the second tier). A lane's result depends on its own inputs only (a lane that had
-/// converged keeps its first result), so that lane groups, chunk sizes and thread counts change nothing.
-#[inline(always)]
-fn converge<T: Real, const N: usize>(c: &[T; 4], u: T, v: T) -> (Factor<T>, T::Mask) {
-    let f = Factor::start(u, v).steps::<N>(c);
-    let (ok, promising) = f.test();
-    if T::all(ok | !promising) {
-        return (f, ok);
-    }
-    // Only the lanes that asked for them take the extra steps' result: another lane's outcome must not
-    // depend on whether its group ran them.
-    let take = !ok & promising;
-    let more = f.steps::<EXTRA_ITERATIONS>(c);
-    (
-        Factor::select(take, more, f),
-        ok | (take & more.converged()),
-    )
 }
 
 /// The roots of `lambda^2 + u lambda + v` lane-wise, without cancellation: `(re, im, re2, complex)` with a
@@ -583,26 +537,78 @@ pub(crate) struct KernelRoots<T> {
     pub reason: T,
 }
 
-/// The structured solve of one airplane: [`kernel_lanes`] from the low-frequency quadratic and, where that
-/// does not converge, from the dominant root (the batch does the same, the second start over the gathered
-/// points that need it).
-#[inline(always)]
-pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots<f64> {
-    let k = kernel_lanes::<f64, POLISH_SP, false>(x);
-    if needs_dominant_start(k.reason) {
-        let d = kernel_lanes::<f64, POLISH_SP, true>(x);
-        if d.reason == 0.0 {
-            return d;
-        }
-    }
-    k
+/// The stages of the structured kernel, each run only on the points the one before declines with a reason
+/// it can retry (the batch gathers those points into full lane groups, so that a rare case costs its own
+/// points, not the lane groups that contain it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Stage {
+    /// Every point: [`PHUGOID_ITERATIONS`] Bairstow steps from the low-frequency quadratic; the
+    /// short-period factor polished only when both modes are wanted.
+    Fast = 0,
+    /// [`THOROUGH_ITERATIONS`] steps from the same start, the short-period factor always polished and the
+    /// identification decided on the two converged factors: modes not well separated.
+    Thorough = 1,
+    /// From [`dominant_start`]: a phugoid among three small roots (statically unstable airplanes).
+    Dominant = 2,
 }
 
-/// Whether a point the kernel declined with `reason` (from the low-frequency start) is worth the second
-/// start, from the dominant root.
+impl Stage {
+    /// The stage that retries a point this stage declined with `reason`, if any.
+    #[inline(always)]
+    pub(crate) fn retry(self, reason: f64) -> Option<Stage> {
+        let code = |f: Fallback| f64::from(f.code());
+        match self {
+            Stage::Fast if reason == code(Fallback::NoConvergence) => Some(Stage::Thorough),
+            Stage::Fast if reason == code(Fallback::RootsClose) => Some(Stage::Thorough),
+            Stage::Thorough if reason == code(Fallback::NoConvergence) => Some(Stage::Dominant),
+            _ => None,
+        }
+    }
+}
+
+/// [`kernel_lanes`] at stage `stage` (a run-time value, for the scalar path).
 #[inline(always)]
-pub(crate) fn needs_dominant_start(reason: f64) -> bool {
-    reason == f64::from(Fallback::NoConvergence.code())
+pub(crate) fn kernel_stage<T: Real, const POLISH_SP: bool>(
+    stage: Stage,
+    x: &[T; 8],
+) -> KernelRoots<T> {
+    match stage {
+        Stage::Fast => kernel_lanes::<T, POLISH_SP, 0>(x),
+        Stage::Thorough => kernel_lanes::<T, POLISH_SP, 1>(x),
+        Stage::Dominant => kernel_lanes::<T, POLISH_SP, 2>(x),
+    }
+}
+
+/// The structured solve of one airplane: the [`Stage`]s in turn, each where the one before declined with a
+/// reason it retries (the batch does the same over gathered points). The reason reported is the last
+/// stage's that ran, except that a failed [`Stage::Dominant`] reports [`Stage::Thorough`]'s.
+#[inline(always)]
+pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots<f64> {
+    match kernel_from::<POLISH_SP>(x, Stage::Fast) {
+        Some(k) => k,
+        // Not reached: the first stage always gives roots or a reason.
+        None => kernel_stage::<f64, POLISH_SP>(Stage::Fast, x),
+    }
+}
+
+/// [`kernel`] from stage `from` on; `None` where `from` is [`Stage::Dominant`] and it declines (the
+/// caller keeps what the stage before gave).
+#[inline(always)]
+pub(crate) fn kernel_from<const POLISH_SP: bool>(
+    x: &[f64; 8],
+    from: Stage,
+) -> Option<KernelRoots<f64>> {
+    let mut stage = from;
+    let mut k = kernel_stage::<f64, POLISH_SP>(stage, x);
+    let mut keep = (k.reason == 0.0 || stage != Stage::Dominant).then_some(k);
+    while let Some(next) = stage.retry(k.reason) {
+        k = kernel_stage::<f64, POLISH_SP>(next, x);
+        if k.reason == 0.0 || next != Stage::Dominant {
+            keep = Some(k);
+        }
+        stage = next;
+    }
+    keep
 }
 
 /// Real Newton steps on the quartic for each of the two real roots of [`dominant_start`].
@@ -621,39 +627,46 @@ pub const DOMINANT_BAIRSTOW_ITERATIONS: usize = 8;
 /// start answers about 98%.
 #[inline(always)]
 fn dominant_start<T: Real>(c: &[T; 4]) -> (T, T) {
-    let [c3, c2, c1, c0] = *c;
-    let newton = |mut x: T| {
-        for _ in 0..DOMINANT_ITERATIONS {
-            let p = (((x + c3) * x + c2) * x + c1) * x + c0;
-            let dp = ((T::splat(4.0) * x + T::splat(3.0) * c3) * x + T::splat(2.0) * c2) * x + c1;
-            x = x - p / dp;
-        }
-        x
-    };
-    let (r4, r3) = (newton(-c3), newton(-c0 / c1));
+    let (r4, r3) = (real_newton(c, -c[0]), real_newton(c, -c[3] / c[2]));
     (-(r3 + r4), r3 * r4)
 }
 
-/// The structured solve, `x = Derivatives::to_array()` (lane-wise), in straight-line code: no early exit,
-/// selects instead of branches (the one branch, the extra Bairstow steps, changes no lane's result).
-///
-/// `POLISH_SP = false` skips the Bairstow polish of the short-period factor where the modes are well
-/// separated (the phugoid-only batch needs the short period only for the separation and identification
-/// tests, which the deflated factor gives well enough). `DOMINANT` starts from [`dominant_start`] instead
-/// of the low-frequency quadratic.
+/// [`DOMINANT_ITERATIONS`] real Newton steps on the quartic from `x`.
 #[inline(always)]
-pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const DOMINANT: bool>(
+fn real_newton<T: Real>(c: &[T; 4], mut x: T) -> T {
+    let [c3, c2, c1, c0] = *c;
+    for _ in 0..DOMINANT_ITERATIONS {
+        let p = (((x + c3) * x + c2) * x + c1) * x + c0;
+        let dp = ((T::splat(4.0) * x + T::splat(3.0) * c3) * x + T::splat(2.0) * c2) * x + c1;
+        x = x - p / dp;
+    }
+    x
+}
+
+/// One [`Stage`] (`STAGE` its number) of the structured solve, `x = Derivatives::to_array()` (lane-wise), in
+/// straight-line code: no early exit, selects instead of branches.
+///
+/// `POLISH_SP = false` skips the Bairstow polish of the short-period factor in the first stage (the
+/// phugoid-only batch needs the short period only for the separation and identification tests, which the
+/// deflated factor gives well enough where the modes are well separated).
+#[inline(always)]
+pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
     x: &[T; 8],
 ) -> KernelRoots<T> {
+    const { assert!(STAGE <= Stage::Dominant as u8) };
+    let dominant = STAGE == Stage::Dominant as u8;
+    let fast = STAGE == Stage::Fast as u8;
+    // Every stage but the first polishes the short-period factor.
+    let polish = POLISH_SP || !fast;
     let c = quartic_lanes(x);
     let zero = T::splat(0.0);
     let sep = T::splat(SEPARATION);
 
     // The phugoid factor from the low-frequency quadratic c2 l^2 + c1 l + c0 (the quartic's two
     // high-order terms dropped: relative error of order (omega_ph / omega_sp)^2), polished by Bairstow;
-    // or, with `DOMINANT`, the short-period factor from [`dominant_start`] (the identification below then
+    // or, in [`Stage::Dominant`], the short-period factor from [`dominant_start`] (the identification below then
     // swaps the two).
-    let (u0, v0) = if DOMINANT {
+    let (u0, v0) = if dominant {
         dominant_start(&c)
     } else {
         let inv_c2 = T::splat(1.0) / c[1];
@@ -661,11 +674,13 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const DOMINANT: bool>
     };
     let start_ok = u0.finite() & v0.finite();
     let (u0, v0) = (T::select(start_ok, u0, zero), T::select(start_ok, v0, zero));
-    let (ph, ph_converged) = if DOMINANT {
-        converge::<T, DOMINANT_BAIRSTOW_ITERATIONS>(&c, u0, v0)
-    } else {
-        converge::<T, PHUGOID_ITERATIONS>(&c, u0, v0)
+    let start = Factor::start(u0, v0);
+    let ph = match STAGE {
+        0 => start.steps::<PHUGOID_ITERATIONS>(&c),
+        1 => start.steps::<THOROUGH_ITERATIONS>(&c),
+        _ => start.steps::<DOMINANT_BAIRSTOW_ITERATIONS>(&c),
     };
+    let ph_converged = ph.converged();
 
     // The short-period factor by deflation, P = (l^2 + u l + v)(l^2 + q1 l + q0) (the small roots
     // deflated first: the stable order).
@@ -677,31 +692,20 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const DOMINANT: bool>
     // (sqrt|v| of each factor) and, with four real roots, both phugoid roots within it of the smaller
     // short-period root (the generic path pairs four real roots by magnitude). There the deflated factor
     // decides the identification safely without a polish.
-    let four_real_separated = |ph_big: T, sp: &(T, T, T, T::Mask)| {
-        ph_complex | sp.3 | ph_big.le(sep * sp.0.abs().min_of(sp.2.abs()))
-    };
     let ph_big = ph_roots.0.abs().max(ph_roots.2.abs());
-    let well = ph.v.abs().le(sep * sep * q0.abs()) & four_real_separated(ph_big, &deflated);
-    // Otherwise (and always when both modes are wanted) the short-period factor is polished on the quartic
-    // too, and the identification decided on the two converged factors.
-    // (As for the extra steps: only the lanes that need the polish take its result.)
-    let needs_polish = !well & ph_converged;
-    let (sp_u, sp_v, sp_converged) = if POLISH_SP || !T::all(!needs_polish) {
-        let f = if DOMINANT {
+    let four_real_separated =
+        ph_complex | deflated.3 | ph_big.le(sep * deflated.0.abs().min_of(deflated.2.abs()));
+    let well = ph.v.abs().le(sep * sep * q0.abs()) & four_real_separated;
+    // Otherwise (and always when both modes are wanted, and in the later stages) the short-period factor is
+    // polished on the quartic too, and the identification decided on the two converged factors; the first
+    // stage of the phugoid-only kernel leaves the point to [`Stage::Thorough`] (`RootsClose`, retried).
+    let (sp_u, sp_v, sp_converged) = if polish {
+        let f = if dominant {
             Factor::start(q1, q0).steps::<DOMINANT_BAIRSTOW_ITERATIONS>(&c)
         } else {
             Factor::start(q1, q0).steps::<SHORT_PERIOD_ITERATIONS>(&c)
         };
-        let ok = f.converged();
-        if POLISH_SP {
-            (f.u, f.v, ok)
-        } else {
-            (
-                T::select(needs_polish, f.u, q1),
-                T::select(needs_polish, f.v, q0),
-                !needs_polish | ok,
-            )
-        }
+        (f.u, f.v, f.converged())
     } else {
         (q1, q0, zero.le(zero))
     };
@@ -739,7 +743,11 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const DOMINANT: bool>
     let magnitudes_apart = ph_complex
         | sp_complex
         | ph_big.le(T::splat(1.0 - 1e-8) * sp_re.abs().min_of(sp_re2.abs()));
-    let identified = well | (factors_ok & frequencies_apart & magnitudes_apart);
+    let identified = if polish {
+        well | (factors_ok & frequencies_apart & magnitudes_apart)
+    } else {
+        well
+    };
 
     // The root whose eigenvector is used is a root of P to rounding.
     let (pr, pi) = horner(&c, ph_re, ph_im);
@@ -802,12 +810,12 @@ pub(crate) fn raw_vector(x: &[f64; 8], lr: f64, li: f64) -> ([f64; 12], bool) {
 /// [`raw_vector`], lane-wise.
 #[inline(always)]
 pub(crate) fn raw_vector_lanes<T: Real>(x: &[T; 8], lr: T, li: T) -> ([T; 12], T::Mask) {
-    let [_rx, rz, rm, _rg, _rxa, rza, rma, rmq] = *x;
+    let [rx, rz, rm, rg, rxa, rza, rma, rmq] = *x;
     let s = rza + rmq;
     let p = rza * rmq - rma;
     // v = D(lambda) = lambda^2 - s lambda + p.
-    let vr = lr * lr - li * li - s * lr + p;
-    let vi = T::splat(2.0) * lr * li - s * li;
+    let dr = lr * lr - li * li - s * lr + p;
+    let di = T::splat(2.0) * lr * li - s * li;
     // alpha = R_z (lambda - R_M,q) + R_M; q = R_M (lambda - R_z,alpha) + R_z R_M,alpha.
     let ar = rz * (lr - rmq) + rm;
     let ai = rz * li;
@@ -817,20 +825,38 @@ pub(crate) fn raw_vector_lanes<T: Real>(x: &[T; 8], lr: T, li: T) -> ([T; 12], T
     let m2 = lr * lr + li * li;
     let inv = T::splat(1.0) / m2;
     let (ir, ii) = (lr * inv, -li * inv);
-    let mul = |xr: T, xi: T| (xr * ir - xi * ii, xr * ii + xi * ir);
-    let (xir, xii) = mul(vr, vi);
-    let (thr, thi) = mul(qr, qi);
-    let (zr, zi) = mul(ar - thr, ai - thi);
+    let (thr, thi) = complex_mul(qr, qi, ir, ii);
     let modulus = m2.sqrt();
-    let scale = modulus * modulus
-        + s.abs() * modulus
-        + p.abs()
+    // Where D(lambda) cancels (a short-period root near a root of D: weak coupling to the speed, R_z and
+    // R_M small), row 1 gives v from alpha and theta without the cancellation: (lambda - R_x) v =
+    // R_x,alpha alpha - R_g theta. Equal to D(lambda) at an eigenvalue; the one with the smaller relative
+    // rounding error (terms' scale over the result) is used.
+    let (tr, ti) = (rxa * ar - rg * thr, rxa * ai - rg * thi);
+    let (er, ei) = (lr - rx, li);
+    let inv_e = T::splat(1.0) / (er * er + ei * ei);
+    let (wr, wi) = complex_mul(tr, ti, er * inv_e, -ei * inv_e);
+    let d_scale = m2 + s.abs() * modulus + p.abs();
+    let t_scale = rxa.abs() * (ar.abs() + ai.abs()) + rg * (thr.abs() + thi.abs());
+    let d2 = dr * dr + di * di;
+    let t2 = tr * tr + ti * ti;
+    let use_row1 = (d2 * t_scale * t_scale).lt(t2 * d_scale * d_scale) & wr.finite() & wi.finite();
+    let vr = T::select(use_row1, wr, dr);
+    let vi = T::select(use_row1, wi, di);
+    let (xir, xii) = complex_mul(vr, vi, ir, ii);
+    let (zr, zi) = complex_mul(ar - thr, ai - thi, ir, ii);
+    let scale = d_scale
         + rz.abs() * (modulus + rmq.abs())
         + rm.abs() * (T::splat(1.0) + modulus + rza.abs())
         + (rz * rma).abs();
     let size = vr * vr + vi * vi + ar * ar + ai * ai + qr * qr + qi * qi;
     let sound = (T::splat(1e-16) * scale * scale).lt(size);
     ([vr, vi, ar, ai, qr, qi, xir, xii, zr, zi, thr, thi], sound)
+}
+
+/// `(ar + i ai)(br + i bi)`.
+#[inline(always)]
+fn complex_mul<T: Real>(ar: T, ai: T, br: T, bi: T) -> (T, T) {
+    (ar * br - ai * bi, ar * bi + ai * br)
 }
 
 /// The closed-form eigenvector for `lambda` (module docs), normalized as the paper prints it; `None` where
