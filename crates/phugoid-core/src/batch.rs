@@ -44,7 +44,7 @@ use rayon::prelude::*;
 const LANES: usize = 16;
 
 /// Lanes of the eigenvector pass (its per-lane stores favour fewer).
-const VECTOR_LANES: usize = 8;
+const VECTOR_LANES: usize = 4;
 
 /// `L` consecutive values of a slice (at least `L` long).
 #[inline(always)]
