@@ -173,7 +173,8 @@ fn batch_scaling(c: &mut Criterion) {
     g.finish();
 }
 
-/// The airplanes the fast kernel declines: the second tier against the generic path on the same points.
+/// The airplanes the kernel declines (about 0.13% of those generated, so a few hundred of the first 200 000):
+/// the second tier against the generic path on the same points.
 fn declined(c: &mut Criterion) {
     let ds: Vec<Derivatives> = airplanes(200_000)
         .into_iter()

@@ -110,13 +110,21 @@ def numpy_eq34(d: dict[str, np.ndarray]) -> np.ndarray:
         return np.where(disc > 0, half * (x - rp) + 1j * np.abs(half) * np.sqrt(disc), np.nan)
 
 
+FIRST_CALLS: list[float] = []
+
+
 def best(f, repeats: int) -> tuple[tuple[float, float], object]:
-    """((best wall, best CPU) seconds, result) over ``repeats`` calls."""
+    """((best wall, best CPU) seconds, result) over ``repeats`` calls (the first call's wall time is kept
+    in ``FIRST_CALLS``)."""
     out, t_best, c_best = None, float("inf"), float("inf")
-    for _ in range(repeats):
+    for k in range(repeats):
+        out = None
         t, c = time.perf_counter(), time.process_time()
         out = f()
-        t_best = min(t_best, time.perf_counter() - t)
+        wall = time.perf_counter() - t
+        if k == 0:
+            FIRST_CALLS.append(wall)
+        t_best = min(t_best, wall)
         c_best = min(c_best, time.process_time() - c)
     return (t_best, c_best), out
 
@@ -132,16 +140,21 @@ def main() -> None:
           f"airplanes: {args.airplanes or 'paper airplane scaled in [1/2, 2]'}")
     for size in args.sizes:
         n = int(size)
-        reps = max(1, args.repeats if n <= 1_000_000 else 1)
+        # numpy's eig at 10^7 points takes minutes: one run (its batches of 10^6 reuse warm memory anyway);
+        # phugoid's outputs are one fresh allocation per call, whose first touch on this virtual machine
+        # costs more than the computation: best of the repeats, with the first call printed too.
+        reps_np = max(1, args.repeats if n <= 1_000_000 else 1)
+        reps = max(1, args.repeats)
         d = load_airplanes(args.airplanes, n) if args.airplanes else airplanes(n)
-        print(f"\n## N = {n:.0e} points (best of {reps})")
-        runs = [numpy_eig(d, True) for _ in range(reps)]
+        print(f"\n## N = {n:.0e} points (best of {reps_np} for numpy, {reps} for phugoid)")
+        runs = [numpy_eig(d, True) for _ in range(reps_np)]
         t_eig = (min(r[0][0] for r in runs), min(r[0][1] for r in runs))
         np_root = runs[0][1]
-        vals = [numpy_eig(d, False)[0] for _ in range(reps)]
+        vals = [numpy_eig(d, False)[0] for _ in range(reps_np)]
         t_vals = (min(v[0] for v in vals), min(v[1] for v in vals))
-        t_np34, np34 = best(lambda: numpy_eq34(d), reps)
+        t_np34, np34 = best(lambda: numpy_eq34(d), reps_np)
         rows = []
+        FIRST_CALLS.clear()
         for threads in (1, 2):
             t_ex, (ev, _vec) = best(lambda: phugoid.exact(**d, threads=threads), reps)
             t_exv, _ = best(lambda: phugoid.eigenvalues("exact", **d, threads=threads), reps)
@@ -168,6 +181,8 @@ def main() -> None:
             f"phillips {p1[0] / p2[0]:.2f};  CPU t1/t2: {e1[1] / e2[1]:.2f}, {v1[1] / v2[1]:.2f}, {p1[1] / p2[1]:.2f}"
         )
         print(f"check: max rel. diff. vs numpy: exact {err_exact:.1e}, Eq. (34) {err_34:.1e}")
+        print("first calls (wall ns/pt, exact / values / phillips, t=1 then t=2): "
+              + " ".join(f"{t / n * 1e9:.1f}" for t in FIRST_CALLS))
 
 
 if __name__ == "__main__":

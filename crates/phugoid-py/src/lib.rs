@@ -249,7 +249,7 @@ fn huge_pages<T>(buf: &mut [T]) {
     {
         const HUGE: usize = 2 << 20;
         let bytes = std::mem::size_of_val(buf);
-        if bytes < 4 * HUGE {
+        if bytes < 32 * HUGE {
             return;
         }
         let start = buf.as_mut_ptr() as usize;
