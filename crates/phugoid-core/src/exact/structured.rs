@@ -649,7 +649,13 @@ fn real_newton<T: Real>(c: &[T; 4], mut x: T) -> T {
 /// `POLISH_SP = false` skips the Bairstow polish of the short-period factor in the first stage (the
 /// phugoid-only batch needs the short period only for the separation and identification tests, which the
 /// deflated factor gives well enough where the modes are well separated).
-#[inline(always)]
+///
+/// Inlined into its callers in optimized builds, so that the batch's AVX-512/AVX2 functions compile it with
+/// their instruction sets; a function of its own in unoptimized (debug-assertion) builds, where inlining
+/// would put every stage's unoptimized temporaries into one stack frame larger than a worker thread's
+/// stack.
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline(never))]
 pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
     x: &[T; 8],
 ) -> KernelRoots<T> {
@@ -807,8 +813,9 @@ pub(crate) fn raw_vector(x: &[f64; 8], lr: f64, li: f64) -> ([f64; 12], bool) {
     raw_vector_lanes::<f64>(x, lr, li)
 }
 
-/// [`raw_vector`], lane-wise.
-#[inline(always)]
+/// [`raw_vector`], lane-wise. (Inlined in optimized builds only, as [`kernel_lanes`].)
+#[cfg_attr(not(debug_assertions), inline(always))]
+#[cfg_attr(debug_assertions, inline(never))]
 pub(crate) fn raw_vector_lanes<T: Real>(x: &[T; 8], lr: T, li: T) -> ([T; 12], T::Mask) {
     let [rx, rz, rm, rg, rxa, rza, rma, rmq] = *x;
     let s = rza + rmq;
