@@ -739,8 +739,13 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
     let swap = sp_v.abs().lt(ph.v.abs());
     let (lo_u, lo_v) = (T::select(swap, sp_u, ph.u), T::select(swap, sp_v, ph.v));
     let (hi_u, hi_v) = (T::select(swap, ph.u, sp_u), T::select(swap, ph.v, sp_v));
-    let (ph_roots, ph_complex) = ordered_roots(lo_u, lo_v);
-    let sp_roots = factor_roots_lanes(hi_u, hi_v);
+    // Without the polish nothing has moved: where the point is answered (`well`) there is no swap and the
+    // roots are those already formed.
+    let ((ph_roots, ph_complex), sp_roots) = if polish {
+        (ordered_roots(lo_u, lo_v), factor_roots_lanes(hi_u, hi_v))
+    } else {
+        ((ph_roots, ph_complex), deflated)
+    };
     let (ph_re, ph_im, ph_re2) = ph_roots;
     let (sp_re, sp_im, sp_re2, sp_complex) = sp_roots;
     let ph_big = ph_re.abs().max(ph_re2.abs());
@@ -777,7 +782,12 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
     let code = |f: Fallback| T::splat(f64::from(f.code()));
     let mut reason = zero;
     reason = T::select(identified, reason, code(Fallback::RootsClose));
-    reason = T::select(away_from_zero, reason, code(Fallback::NotOscillatory));
+    // (The phugoid is known only once identified: an unidentified point stays RootsClose, retried.)
+    reason = T::select(
+        away_from_zero | !identified,
+        reason,
+        code(Fallback::NotOscillatory),
+    );
     reason = T::select(
         ph_converged & sp_converged & residual,
         reason,
