@@ -12,10 +12,10 @@
 //! the phugoid eigenvalue). So each case is checked against `1e-12` of the eigenvalue *plus* the generic
 //! path's own error bound, `GENERIC_ERROR` times `eps |A|` (the backward error of a backward-stable
 //! eigen-solver) times, where that is exceeded, the eigenvalue's condition number; and the share of cases
-//! within 1e-12 relative is reported and bounded. On the 10^6 set 99.9% of the structured cases agree to
-//! 1e-12 relative; the worst (5e-10) is a divergent, nearly critically damped phugoid, 1.6e-4 + 6.5e-5 i,
-//! condition number about 1e6, where the structured root agrees with 50-digit mpmath to all 17 digits and
-//! the generic one does not.
+//! within 1e-12 relative is reported and bounded. On the 10^6 set 99.87% of the cases the structured tiers
+//! answer agree to 1e-12 relative; the worst (4.6e-8) is a real root near zero with condition number about
+//! 3e9 in the 6x6, where 50-digit mpmath shows the generic root is the one off
+//! (`tests/structured_polished.rs`).
 
 use phugoid_core::exact::{self, Path};
 use phugoid_core::{Complex64, Roots};
