@@ -16,8 +16,9 @@ Baselines, written here with numpy:
   and identifying the phugoid are not counted, so the baseline is numpy's best case;
 - the approximation: Eq. (34) with the ratios of Eqs. (35)-(37) as numpy array expressions.
 
-Against ``phugoid.exact`` (eigenvalue + eigenvector of the phugoid), ``phugoid.eigenvalues("exact")`` and
-``phugoid.eigenvalues("phillips")`` (Eq. 34), each with ``threads=1`` and ``threads=2``. Every timing is the
+Against ``phugoid.exact`` (eigenvalue + eigenvector of the phugoid), the same into reused ``out=`` arrays,
+``phugoid.eigenvalues("exact")`` and ``phugoid.eigenvalues("phillips")`` (Eq. 34), each with ``threads=1``
+and ``threads=2``. Every timing is the
 best of a few repeats (wall clock, ``time.perf_counter``); ratios are numpy time / phugoid time, and the
 thread scaling is time(threads=1) / time(threads=2). A correctness check (relative difference of the
 phugoid eigenvalue against numpy's) is printed with the figures.
@@ -155,11 +156,17 @@ def main() -> None:
         t_np34, np34 = best(lambda: numpy_eq34(d), reps_np)
         rows = []
         FIRST_CALLS.clear()
+        # Outputs allocated once and reused (``out=``): the solver's own cost, without mapping fresh memory.
+        bufs = (np.empty(n, complex), np.empty((n, 6), complex), np.empty(n, np.uint8))
+        bufs[1].fill(0)
+        outs = []
         for threads in (1, 2):
             t_ex, (ev, _vec) = best(lambda: phugoid.exact(**d, threads=threads), reps)
             t_exv, _ = best(lambda: phugoid.eigenvalues("exact", **d, threads=threads), reps)
             t_ph, ph = best(lambda: phugoid.eigenvalues("phillips", **d, threads=threads), reps)
             rows.append((threads, t_ex, t_exv, t_ph))
+            t_out, _ = best(lambda: phugoid.exact(**d, threads=threads, out=bufs), reps)
+            outs.append((threads, t_out))
         err_exact = np.nanmax(np.abs(ev - np_root) / np.abs(np_root))
         err_34 = np.nanmax(np.abs(ph - np34) / np.abs(np34))
         def ns(t: tuple[float, float]) -> str:
@@ -175,6 +182,8 @@ def main() -> None:
             print(f"phugoid.exact t={threads}                {ns(t_ex)}  {ratio(t_eig, t_ex)} vs eig")
             print(f"phugoid.eigenvalues exact t={threads}    {ns(t_exv)}  {ratio(t_vals, t_exv)} vs eigvals")
             print(f"phugoid.eigenvalues phillips t={threads} {ns(t_ph)}  {ratio(t_np34, t_ph)} vs numpy Eq. (34)")
+        for threads, t_out in outs:
+            print(f"phugoid.exact out= t={threads}          {ns(t_out)}  {ratio(t_eig, t_out)} vs eig")
         (_, e1, v1, p1), (_, e2, v2, p2) = rows
         print(
             f"thread scaling, wall t1/t2: exact {e1[0] / e2[0]:.2f}, exact values {v1[0] / v2[0]:.2f}, "

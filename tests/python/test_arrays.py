@@ -298,3 +298,52 @@ def test_nan_cd_over_cl_is_an_error_even_where_unused() -> None:
         phugoid.eigenvalues("exact", **PAPER, cd_over_cl=np.nan)
     with pytest.raises(ValueError, match=r"^cd_over_cl\[1\] = inf"):
         phugoid.eigenvalues("bloy", **PAPER, cd_over_cl=[0.1, np.inf])
+
+
+def test_exact_into_out_arrays_is_the_same_as_fresh_outputs() -> None:
+    d = generated_airplanes(3000)
+    ev, vec, st = phugoid.exact(**d, return_status=True)
+    n = len(d["rx"])
+    out = (np.full(n, 7.0 + 7.0j), np.full((n, 6), 7.0 + 7.0j), np.full(n, 9, np.uint8))
+    got = phugoid.exact(**d, return_status=True, out=out)
+    assert all(g is o for g, o in zip(got, out)), "out= arrays are returned as they are"
+    np.testing.assert_array_equal(out[0], ev)
+    np.testing.assert_array_equal(out[1], vec)
+    np.testing.assert_array_equal(out[2], st)
+    # Without the status array; with threads; on a broadcast grid.
+    e2, v2 = np.empty(n, complex), np.empty((n, 6), complex)
+    phugoid.exact(**d, out=(e2, v2), threads=2)
+    np.testing.assert_array_equal(e2, ev)
+    np.testing.assert_array_equal(v2, vec)
+    rm_q = np.linspace(-0.05, -0.02, 4)[:, None]
+    ref, rvec = phugoid.exact(**dict(PAPER, rm_q=rm_q, rx=np.full(3, -0.00071)))
+    g = (np.empty((4, 3), complex), np.empty((4, 3, 6), complex))
+    phugoid.exact(**dict(PAPER, rm_q=rm_q, rx=np.full(3, -0.00071)), out=g)
+    np.testing.assert_array_equal(g[0], ref)
+    np.testing.assert_array_equal(g[1], rvec)
+
+
+def test_bad_out_arrays_are_value_errors() -> None:
+    rx = np.full(5, -0.00071)
+    d = dict(PAPER, rx=rx)
+    good = (np.empty(5, complex), np.empty((5, 6), complex))
+    with pytest.raises(ValueError, match=r"^out: expected a tuple"):
+        phugoid.exact(**d, out=[good[0], good[1]])
+    with pytest.raises(ValueError, match=r"^out\[0\]: expected a numpy array of dtype complex128, got dtype float64"):
+        phugoid.exact(**d, out=(np.empty(5), good[1]))
+    with pytest.raises(ValueError, match=r"^out\[1\] has shape \(5, 5\): expected \(5, 6\)"):
+        phugoid.exact(**d, out=(good[0], np.empty((5, 5), complex)))
+    with pytest.raises(ValueError, match=r"^out\[0\] has shape \(4,\): expected \(5,\)"):
+        phugoid.exact(**d, out=(np.empty(4, complex), good[1]))
+    with pytest.raises(ValueError, match=r"^out\[1\]: expected a C-contiguous array"):
+        phugoid.exact(**d, out=(good[0], np.empty((6, 5), complex).T))
+    locked = np.empty(5, complex)
+    locked.flags.writeable = False
+    with pytest.raises(ValueError, match=r"^out\[0\]: "):
+        phugoid.exact(**d, out=(locked, good[1]))
+    with pytest.raises(ValueError, match=r"^out\[2\]: expected a numpy array of dtype uint8"):
+        phugoid.exact(**d, out=(good[0], good[1], np.empty(5, np.int64)))
+    # Overlapping out arrays are refused (they would be written as two outputs at once).
+    same = np.empty((5, 6), complex)
+    with pytest.raises(ValueError, match=r"^out\[1\]: "):
+        phugoid.exact(**d, out=(same.ravel()[:5], same))

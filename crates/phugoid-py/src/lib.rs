@@ -23,7 +23,7 @@ mod sweep;
 use form::Form;
 use inputs::Inputs;
 use numpy::ndarray::{ArrayViewD, IxDyn};
-use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use phugoid_core::batch::{self, BatchOptions, ModeOutput};
 use phugoid_core::units::{Meters, MetersPerSecond};
 use phugoid_core::{Analysis, Complex64, Error, Method, Model, PerTau, ReferenceScales};
@@ -120,6 +120,46 @@ fn run_batch(
     serial: bool,
 ) -> PyResult<Batch> {
     let n = inputs.len();
+    // Zeroed allocations: the operating system maps zero pages lazily, so nothing is written twice.
+    let mut ev: Vec<Complex64> = bytemuck::zeroed_vec(n);
+    huge_pages(&mut ev);
+    let mut st = vec![0u8; n];
+    let mut vec: Option<Vec<Complex64>> = vectors.then(|| {
+        let mut v = bytemuck::zeroed_vec(6 * n);
+        huge_pages(&mut v);
+        v
+    });
+    let dest = Dest {
+        ev: &mut ev,
+        vectors: vec.as_deref_mut(),
+        status: &mut st,
+    };
+    run_batch_into(inputs, form, method, mode, dest, per_second, serial)?;
+    Ok(Batch {
+        ev,
+        vectors: vec,
+        status: st,
+    })
+}
+
+/// Where a batch's results go: the arrays returned to numpy, allocated here, or the caller's `out=`.
+struct Dest<'a> {
+    ev: &'a mut [Complex64],
+    vectors: Option<&'a mut [Complex64]>,
+    status: &'a mut [u8],
+}
+
+/// [`run_batch`] into `dest` (every element is written).
+fn run_batch_into(
+    inputs: &Inputs<'_>,
+    form: &Form,
+    method: Method,
+    mode: ExactMode,
+    dest: Dest<'_>,
+    per_second: bool,
+    serial: bool,
+) -> PyResult<()> {
+    let n = inputs.len();
     let soa = form
         .soa(inputs, serial)
         .map_err(|(i, e)| inputs.locate(i, &e))?;
@@ -201,15 +241,13 @@ fn run_batch(
         }
         Ok(())
     };
-    // Zeroed allocations: the operating system maps zero pages lazily, so nothing is written twice.
-    let mut ev: Vec<Complex64> = bytemuck::zeroed_vec(n);
-    huge_pages(&mut ev);
-    let mut st = vec![0u8; n];
-    let mut vec = None;
-    let result = if vectors {
-        let mut v: Vec<Complex64> = bytemuck::zeroed_vec(6 * n);
-        huge_pages(&mut v);
-        let r = parallel::for_chunks(&mut ev, &mut v, 6, &mut st, serial, |start, ev, v, st| {
+    let Dest {
+        ev,
+        vectors,
+        status: st,
+    } = dest;
+    let result = match vectors {
+        Some(v) => parallel::for_chunks(ev, v, 6, st, serial, |start, ev, v, st| {
             chunk(start, ev, Some(&mut *v), st)?;
             // The core gives the vector of a real pair's dominant root too; the array convention is NaN.
             for (k, &s) in st.iter().enumerate() {
@@ -218,26 +256,15 @@ fn run_batch(
                 }
             }
             Ok(())
-        });
-        vec = Some(v);
-        r
-    } else {
-        let mut unit = vec![(); n];
-        parallel::for_chunks(
-            &mut ev,
-            &mut unit,
-            1,
-            &mut st,
-            serial,
-            |start, ev, _, st| chunk(start, ev, None, st),
-        )
+        }),
+        None => {
+            let mut unit = vec![(); n];
+            parallel::for_chunks(ev, &mut unit, 1, st, serial, |start, ev, _, st| {
+                chunk(start, ev, None, st)
+            })
+        }
     };
-    result.map_err(|(_, e)| e)?;
-    Ok(Batch {
-        ev,
-        vectors: vec,
-        status: st,
-    })
+    result.map_err(|(_, e)| e)
 }
 
 /// Ask Linux to back a large output buffer with transparent huge pages (`madvise(MADV_HUGEPAGE)`, where
@@ -268,7 +295,9 @@ fn huge_pages<T>(buf: &mut [T]) {
 }
 
 /// The array functions' common path: read the inputs (with the GIL), then broadcast, convert and run the
-/// batch with the GIL released, on a pool capped at `threads`. Returns the broadcast shape and the results.
+/// batch with the GIL released, on a pool capped at `threads`. Returns the broadcast shape and the results
+/// (`None` when they went into `out`).
+#[allow(clippy::too_many_arguments)]
 fn detached_batch(
     py: Python<'_>,
     inputs: &Bound<'_, PyDict>,
@@ -277,20 +306,114 @@ fn detached_batch(
     vectors: bool,
     per_second: bool,
     threads: Option<usize>,
-) -> PyResult<(Vec<usize>, Batch)> {
+    out: Option<OutArrays<'_>>,
+) -> PyResult<(Vec<usize>, Option<Batch>)> {
     let pool = parallel::array_pool(threads).map_err(PyValueError::new_err)?;
     let (names, arrays) = read_inputs(inputs)?;
     let views = views(&arrays);
+    let mut out = out.map(OutArrays::borrow).transpose()?;
+    let mut slices = out.as_mut().map(BorrowedOut::slices).transpose()?;
     py.detach(move || -> PyResult<_> {
         let inputs = Inputs::new(names, views)?;
         let form = Form::of(&inputs)?;
         check_per_second(&form, per_second)?;
         let serial = threads == Some(1);
-        let b = parallel::install(&pool, || {
-            run_batch(&inputs, &form, method, mode, vectors, per_second, serial)
-        })?;
+        let b = match slices.take() {
+            Some((shapes, dest)) => {
+                check_out_shapes(&shapes, &inputs.shape)?;
+                parallel::install(&pool, || {
+                    run_batch_into(&inputs, &form, method, mode, dest, per_second, serial)
+                })?;
+                None
+            }
+            None => Some(parallel::install(&pool, || {
+                run_batch(&inputs, &form, method, mode, vectors, per_second, serial)
+            })?),
+        };
         Ok((inputs.shape, b))
     })
+}
+
+/// The caller's `out=(eigenvalues, eigenvectors, status)` for `exact`.
+type OutArrays<'py> = (
+    Bound<'py, PyArrayDyn<Complex64>>,
+    Bound<'py, PyArrayDyn<Complex64>>,
+    Bound<'py, PyArrayDyn<u8>>,
+);
+
+/// `out=` borrowed for writing (numpy's borrow tracking refuses arrays that overlap the inputs or each
+/// other).
+struct BorrowedOut<'py> {
+    ev: numpy::PyReadwriteArrayDyn<'py, Complex64>,
+    vectors: numpy::PyReadwriteArrayDyn<'py, Complex64>,
+    status: numpy::PyReadwriteArrayDyn<'py, u8>,
+}
+
+trait BorrowOut<'py> {
+    fn borrow(self) -> PyResult<BorrowedOut<'py>>;
+}
+
+impl<'py> BorrowOut<'py> for OutArrays<'py> {
+    fn borrow(self) -> PyResult<BorrowedOut<'py>> {
+        let err = |k: usize| {
+            move |e: numpy::BorrowError| {
+                PyValueError::new_err(format!(
+                    "out[{k}]: {e} (expected a writeable array not shared with the inputs or another out \
+                     array)"
+                ))
+            }
+        };
+        Ok(BorrowedOut {
+            ev: self.0.try_readwrite().map_err(err(0))?,
+            vectors: self.1.try_readwrite().map_err(err(1))?,
+            status: self.2.try_readwrite().map_err(err(2))?,
+        })
+    }
+}
+
+impl BorrowedOut<'_> {
+    /// The three arrays' shapes and contiguous slices.
+    fn slices(&mut self) -> PyResult<([Vec<usize>; 3], Dest<'_>)> {
+        let shapes = [
+            self.ev.as_array().shape().to_vec(),
+            self.vectors.as_array().shape().to_vec(),
+            self.status.as_array().shape().to_vec(),
+        ];
+        let not_c =
+            |k: usize| PyValueError::new_err(format!("out[{k}]: expected a C-contiguous array"));
+        // `as_slice_mut` also accepts Fortran order (its memory order); the points are written in C order.
+        let c_order = [
+            self.ev.is_c_contiguous(),
+            self.vectors.is_c_contiguous(),
+            self.status.is_c_contiguous(),
+        ];
+        if let Some(k) = c_order.iter().position(|c| !c) {
+            return Err(not_c(k));
+        }
+        let dest = Dest {
+            ev: self.ev.as_slice_mut().map_err(|_| not_c(0))?,
+            vectors: Some(self.vectors.as_slice_mut().map_err(|_| not_c(1))?),
+            status: self.status.as_slice_mut().map_err(|_| not_c(2))?,
+        };
+        Ok((shapes, dest))
+    }
+}
+
+/// `out=` must have the broadcast shape `S` (eigenvalues, status) and `S + (6,)` (eigenvectors).
+fn check_out_shapes(shapes: &[Vec<usize>; 3], shape: &[usize]) -> PyResult<()> {
+    let mut with_six = shape.to_vec();
+    with_six.push(6);
+    for (k, (got, want)) in shapes.iter().zip([shape, &with_six[..], shape]).enumerate() {
+        if got[..] != *want {
+            return Err(PyValueError::new_err(format!(
+                "out[{k}] has shape {}: expected {} (the broadcast shape of the inputs{})",
+                inputs::shape_str(got),
+                inputs::shape_str(want),
+                if k == 1 { " and 6" } else { "" }
+            )));
+        }
+    }
+    Ok(())
 }
 
 type Eigenvalues<'py> = (
@@ -319,7 +442,9 @@ fn eigenvalues<'py>(
         false,
         per_second,
         threads,
+        None,
     )?;
+    let b = b.ok_or_else(|| PyValueError::new_err("internal: no results"))?;
     Ok((output(py, b.ev, &shape)?, output(py, b.status, &shape)?))
 }
 
@@ -329,15 +454,17 @@ type ExactArrays<'py> = (
     Bound<'py, PyArrayDyn<u8>>,
 );
 
-/// The exact eigenvalue and eigenvector of the phugoid (or short period) at every broadcast point.
+/// The exact eigenvalue and eigenvector of the phugoid (or short period) at every broadcast point; with
+/// `out`, written into the caller's three arrays (which are returned).
 #[pyfunction]
-#[pyo3(name = "exact", signature = (inputs, mode="phugoid", per_second=false, threads=None))]
+#[pyo3(name = "exact", signature = (inputs, mode="phugoid", per_second=false, threads=None, out=None))]
 fn exact_arrays<'py>(
     py: Python<'py>,
     inputs: &Bound<'py, PyDict>,
     mode: &str,
     per_second: bool,
     threads: Option<usize>,
+    out: Option<OutArrays<'py>>,
 ) -> PyResult<ExactArrays<'py>> {
     let which = match mode {
         "phugoid" => ExactMode::Phugoid,
@@ -348,7 +475,31 @@ fn exact_arrays<'py>(
             )))
         }
     };
-    let (shape, b) = detached_batch(py, inputs, Method::Exact, which, true, per_second, threads)?;
+    if let Some(o) = out {
+        let given = (o.0.clone(), o.1.clone(), o.2.clone());
+        detached_batch(
+            py,
+            inputs,
+            Method::Exact,
+            which,
+            true,
+            per_second,
+            threads,
+            Some(o),
+        )?;
+        return Ok(given);
+    }
+    let (shape, b) = detached_batch(
+        py,
+        inputs,
+        Method::Exact,
+        which,
+        true,
+        per_second,
+        threads,
+        None,
+    )?;
+    let b = b.ok_or_else(|| PyValueError::new_err("internal: no results"))?;
     let mut vshape = shape.clone();
     vshape.push(6);
     Ok((

@@ -111,9 +111,32 @@ def _eigenvalues(method: str, inputs: dict[str, np.ndarray], per_second: bool, t
     return _phugoid.eigenvalues(method, inputs, per_second, threads)
 
 
-def _exact(inputs: dict[str, np.ndarray], mode: str, per_second: bool, threads: Any) -> Any:
-    _check_size(inputs, 320)
-    return _phugoid.exact(inputs, mode, per_second, threads)
+def _exact(
+    inputs: dict[str, np.ndarray], mode: str, per_second: bool, threads: Any, out: Any = None
+) -> Any:
+    if out is None:
+        _check_size(inputs, 320)
+    return _phugoid.exact(inputs, mode, per_second, threads, out)
+
+
+def _out_arrays(out: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``out=`` of :func:`exact` checked for type and dtype (shape, contiguity, writeability and overlap with
+    the inputs are checked by the extension), with a status array added when not given."""
+    if not isinstance(out, tuple) or len(out) not in (2, 3):
+        raise ValueError(
+            "out: expected a tuple (eigenvalues, eigenvectors) or (eigenvalues, eigenvectors, status) of "
+            f"numpy arrays, got {type(out).__name__}"
+        )
+    arrays = list(out) + ([None] if len(out) == 2 else [])
+    for k, (a, dtype) in enumerate(zip(arrays, (np.complex128, np.complex128, np.uint8))):
+        if a is None:
+            continue
+        if not isinstance(a, np.ndarray) or a.dtype != dtype:
+            got = f"dtype {a.dtype}" if isinstance(a, np.ndarray) else type(a).__name__
+            raise ValueError(f"out[{k}]: expected a numpy array of dtype {np.dtype(dtype).name}, got {got}")
+    if arrays[2] is None:
+        arrays[2] = np.empty(arrays[0].shape, np.uint8)
+    return arrays[0], arrays[1], arrays[2]
 
 
 def _derivatives(inputs: dict[str, np.ndarray], threads: Any) -> Any:
@@ -214,6 +237,7 @@ def exact(
     per_second: bool = False,
     return_status: bool = False,
     threads: int | None = None,
+    out: tuple[np.ndarray, ...] | None = None,
 ) -> Any:
     """The exact phugoid (or short-period) eigenvalue and eigenvector of Eq. (1) at every broadcast point.
 
@@ -230,11 +254,18 @@ def exact(
         real and positive. NaN where the mode is not oscillatory. With ``return_status``, a third array of
         :class:`Status` codes.
 
+    ``out=(eigenvalues, eigenvectors)`` or ``(eigenvalues, eigenvectors, status)``: C-contiguous, writeable
+    arrays of complex128 (the broadcast shape, and that shape plus ``(6,)``) and uint8 (the broadcast shape),
+    written in place and returned; for evaluating block after block of a large design space without
+    allocating (and, for a new array, mapping) the outputs each time.
+
     Raises
     ------
     ValueError
-        As :func:`eigenvalues`.
+        As :func:`eigenvalues`; and for an ``out`` of the wrong type, dtype or shape, not contiguous, not
+        writeable, or sharing memory with an input.
     """
+    given = None if out is None else _out_arrays(out)
     ev, vec, st = _exact(
         _inputs(
             "derivatives",
@@ -252,7 +283,10 @@ def exact(
         mode,
         bool(per_second),
         check_threads(threads),
+        given,
     )
+    if given is not None:
+        return (ev, vec, st) if return_status else (ev, vec)
     return (_out(ev), vec, _out(st)) if return_status else (_out(ev), vec)
 
 

@@ -47,9 +47,11 @@ def exact(
     mode: str = "phugoid",
     per_second: bool = False,
     threads: int | None = None,
+    out: tuple[Complex128Array, Complex128Array, StatusArray] | None = None,
 ) -> tuple[Complex128Array, Complex128Array, StatusArray]:
     """The exact eigenvalue of the phugoid (or ``mode="short_period"``) of Eq. (1), its eigenvector
-    ``(..., 6)`` (v, alpha, q, xi, zeta, theta; unit 2-norm, zeta real > 0), and the status."""
+    ``(..., 6)`` (v, alpha, q, xi, zeta, theta; unit 2-norm, zeta real > 0), and the status; with ``out``,
+    written into (and returned as) the caller's three C-contiguous writeable arrays."""
 
 def derivatives(inputs: dict[str, Float64Array], threads: int | None = None) -> Float64Array:
     """Eq. (4) for dimensional inputs: ``(..., 9)`` holding the eight derivatives and C_D/C_L."""
