@@ -733,20 +733,12 @@ fn vectors(
     let flat: &mut [f64] = bytemuck::cast_slice_mut(out);
     let mut exceptions = Vec::new();
     for i0 in (0..full).step_by(VECTOR_LANES) {
-        let x = lanes_at(cols, i0);
+        let x = lanes_at::<VECTOR_LANES>(cols, i0);
         let lr = lanes_of(&re[i0..i0 + VECTOR_LANES]);
         let li = lanes_of(&im[i0..i0 + VECTOR_LANES]);
         let (w, sound) = structured::raw_vector_lanes(&x, lr, li);
         let (norm, zeta, pr, pi) = structured::normalization(&w);
-        // The normalized components lane-wise: w times conj(zeta) / (|zeta| |w|).
-        let mut z = [Lanes([0.0; VECTOR_LANES]); 12];
-        for k in 0..6 {
-            let (a, b) = (w[2 * k], w[2 * k + 1]);
-            z[2 * k] = a * pr - b * pi;
-            z[2 * k + 1] = a * pi + b * pr;
-        }
-        // Δζ is real by construction; clear what rounding leaves.
-        z[9] = Lanes([0.0; VECTOR_LANES]);
+        let z = structured::rotated(&w, pr, pi);
         let dst = &mut flat[12 * i0..12 * (i0 + VECTOR_LANES)];
         for l in 0..VECTOR_LANES {
             for j in 0..12 {

@@ -410,6 +410,27 @@ fn horner_scale<T: Real>(c: &[T; 4], modulus: T) -> T {
     (((modulus + c3.abs()) * modulus + c2.abs()) * modulus + c1.abs()) * modulus + c0.abs()
 }
 
+/// One Bairstow step on the factor `lambda^2 + u lambda + v` of the quartic `c`: Newton on `(u, v)` for a
+/// zero remainder of `P / (lambda^2 + u lambda + v)`. With `P = (lambda^2 + q1 lambda + q0) F + r1 lambda +
+/// r0` and the cofactor reduced, `Q = F + s1 lambda + s0`, the Jacobian of the remainder is
+/// `d(r1, r0)/du = (-(s0 - u s1), v s1)`, `d(r1, r0)/dv = (-s1, -s0)`. Returns the step `(du, dv)` to add
+/// and the remainder `(r1, r0)` it was taken from. Shared by the kernel (lane-wise) and [`bairstow`].
+#[inline(always)]
+fn bairstow_step<T: Real>(c: &[T; 4], u: T, v: T) -> (T, T, (T, T)) {
+    let [c3, c2, c1, c0] = *c;
+    let q1 = c3 - u;
+    let q0 = c2 - u * q1 - v;
+    let r1 = c1 - u * q0 - v * q1;
+    let r0 = c0 - v * q0;
+    let (s1, s0) = (q1 - u, q0 - v);
+    let (j11, j12) = (u * s1 - s0, -s1);
+    let (j21, j22) = (v * s1, -s0);
+    let inv = T::splat(1.0) / (j11 * j22 - j12 * j21);
+    let du = (j12 * r0 - r1 * j22) * inv;
+    let dv = (j21 * r1 - j11 * r0) * inv;
+    (du, dv, (r1, r0))
+}
+
 /// A quadratic factor `lambda^2 + u lambda + v` of the quartic during Bairstow's iteration: the factor and
 /// the last two steps taken (for the convergence test).
 #[derive(Clone, Copy)]
@@ -435,25 +456,12 @@ impl<T: Real> Factor<T> {
         }
     }
 
-    /// `N` Bairstow steps on the quartic `c`, straight-line: Newton on `(u, v)` for a zero remainder of
-    /// `P / (lambda^2 + u lambda + v)`. With `P = (lambda^2 + q1 lambda + q0) F + r1 lambda + r0` and the
-    /// cofactor reduced, `Q = F + s1 lambda + s0`, the Jacobian of the remainder is
-    /// `d(r1, r0)/du = (-(s0 - u s1), v s1)`, `d(r1, r0)/dv = (-s1, -s0)` (as in [`bairstow`]).
+    /// `N` [`bairstow_step`]s on the quartic `c`, straight-line.
     #[inline(always)]
     fn steps<const N: usize>(mut self, c: &[T; 4]) -> Self {
-        let [c3, c2, c1, c0] = *c;
         for _ in 0..N {
             let (u, v) = (self.u, self.v);
-            let q1 = c3 - u;
-            let q0 = c2 - u * q1 - v;
-            let r1 = c1 - u * q0 - v * q1;
-            let r0 = c0 - v * q0;
-            let (s1, s0) = (q1 - u, q0 - v);
-            let (j11, j12) = (u * s1 - s0, -s1);
-            let (j21, j22) = (v * s1, -s0);
-            let inv = T::splat(1.0) / (j11 * j22 - j12 * j21);
-            let du = (j12 * r0 - r1 * j22) * inv;
-            let dv = (j21 * r1 - j11 * r0) * inv;
+            let (du, dv, _) = bairstow_step(c, u, v);
             self = Self {
                 u: u + du,
                 v: v + dv,
@@ -899,6 +907,20 @@ pub(crate) fn normalization<T: Real>(w: &[T; 12]) -> (T, T, T, T) {
     (norm, zeta, zr * f, -zi * f)
 }
 
+/// `w` (interleaved `[re, im]`) times the phase `pr + i pi` of [`normalization`], lane-wise, with the
+/// imaginary part of Δζ, real by construction, cleared of what rounding leaves.
+#[inline(always)]
+pub(crate) fn rotated<T: Real>(w: &[T; 12], pr: T, pi: T) -> [T; 12] {
+    let mut z = *w;
+    for k in 0..6 {
+        let (a, b) = (w[2 * k], w[2 * k + 1]);
+        z[2 * k] = a * pr - b * pi;
+        z[2 * k + 1] = a * pi + b * pr;
+    }
+    z[9] = T::splat(0.0);
+    z
+}
+
 /// A raw vector normalized as the paper prints it (unit 2-norm, Δζ real and positive: `w` times
 /// [`normalization`]'s phase); where Δζ is (nearly) zero, [`normalize`] picks another anchor. `None` where
 /// the formula cancels (`sound` false) or the vector is not finite.
@@ -908,13 +930,10 @@ pub(crate) fn normalized(w: &[f64; 12], sound: bool) -> Option<Eigenvector> {
         return None;
     }
     if zeta > 1e-12 * norm {
-        let mut v = Eigenvector::from_fn(|k, _| {
-            let (a, b) = (w[2 * k], w[2 * k + 1]);
-            Complex64::new(a * pr - b * pi, a * pi + b * pr)
-        });
-        // Real by construction; clear what rounding leaves.
-        v[4].im = 0.0;
-        Some(v)
+        let z = rotated(w, pr, pi);
+        Some(Eigenvector::from_fn(|k, _| {
+            Complex64::new(z[2 * k], z[2 * k + 1])
+        }))
     } else {
         normalize(&Eigenvector::from_fn(|k, _| {
             Complex64::new(w[2 * k], w[2 * k + 1])
@@ -980,25 +999,12 @@ const MAX_SCHUR_ITERATIONS_4: usize = 1_000;
 /// critically damped mode), where Newton on `P` itself is only linear. `None` when the steps do not shrink
 /// to rounding level (the test of the fast kernel's iteration: last step below [`STEP_TOLERANCE`] of
 /// the factor's scale and contracted by [`CONTRACTION`] or at [`NOISE_FLOOR`]) or anything is not finite.
-///
-/// With `P = (lambda^2 + q1 lambda + q0)(lambda^2 + u lambda + v) + r1 lambda + r0` and the cofactor
-/// reduced, `Q = F + s1 lambda + s0`, the Jacobian of the remainder is (from `dP = 0`, reduced mod `F`)
-/// `d(r1, r0)/du = (-(s0 - u s1), v s1)`, `d(r1, r0)/dv = (-s1, -s0)`.
+/// The step is [`bairstow_step`], the kernel's.
 pub fn bairstow(c: &[f64; 4], mut u: f64, mut v: f64) -> Option<(f64, f64)> {
-    let [c3, c2, c1, c0] = *c;
     let mut last = f64::INFINITY;
     let mut before_last = f64::INFINITY;
     for _ in 0..BAIRSTOW_ITERATIONS {
-        let q1 = c3 - u;
-        let q0 = c2 - u * q1 - v;
-        let r1 = c1 - u * q0 - v * q1;
-        let r0 = c0 - v * q0;
-        let (s1, s0) = (q1 - u, q0 - v);
-        let (j11, j12) = (-(s0 - u * s1), -s1);
-        let (j21, j22) = (v * s1, -s0);
-        let det = j11 * j22 - j12 * j21;
-        let du = -(r1 * j22 - j12 * r0) / det;
-        let dv = -(j11 * r0 - j21 * r1) / det;
+        let (du, dv, (r1, r0)) = bairstow_step(c, u, v);
         if !(du.is_finite() && dv.is_finite()) {
             // A zero remainder already (det = 0 only with a shared root): keep what is there when exact.
             if r1 == 0.0 && r0 == 0.0 {
@@ -1025,14 +1031,11 @@ pub fn bairstow(c: &[f64; 4], mut u: f64, mut v: f64) -> Option<(f64, f64)> {
 /// The roots of `lambda^2 + u lambda + v`, without cancellation: a conjugate pair, or two real roots (the
 /// larger in magnitude from the formula, the other from the product).
 fn factor_roots(u: f64, v: f64) -> Roots {
-    let half = -0.5 * u;
-    let disc = half * half - v;
-    if disc < 0.0 {
-        Roots::Oscillatory(PerTau(Complex64::new(half, (-disc).sqrt())))
+    let (re, im, re2, complex) = factor_roots_lanes(u, v);
+    if complex {
+        Roots::Oscillatory(PerTau(Complex64::new(re, im)))
     } else {
-        let big = half + disc.sqrt().copysign(half);
-        let small = if big != 0.0 { v / big } else { 0.0 };
-        Roots::from_pair(big.into(), small.into())
+        Roots::from_pair(re.into(), re2.into())
     }
 }
 
