@@ -627,6 +627,10 @@ fn write_generic(d: &Derivatives, i: usize, ph: &mut ModeOutput, sp: Option<&mut
     }
 }
 
+/// A point's state in [`exact_chunk`] once it is to be written after the vector pass (invalid input, or the
+/// generic path's answer).
+const LATE: u8 = u8::MAX;
+
 /// One chunk of [`exact_modes`]: (1) the straight-line structured kernel; (2) for the points it declines,
 /// the second tier's roots; (3) the closed-form eigenvectors of every point in one vectorized pass; (4) the
 /// generic path's whole answer where the second tier declines too or an eigenvector formula cancels (rare),
@@ -639,7 +643,7 @@ fn exact_chunk(
     mut sp: Option<&mut ModeOutput>,
 ) -> BatchStats {
     let n = cols.len();
-    // Per point: 0 (the kernel answered) or the Fallback code that sent it to the second tier.
+    // Per point: 0 (the kernel answered), the Fallback code that sent it to the second tier, or LATE.
     let mut state = vec![0u8; n];
     kernel_pass(cols, ph, sp.as_deref_mut(), &mut state);
     let mut stats = BatchStats {
@@ -655,6 +659,7 @@ fn exact_chunk(
         let d = cols.get(i);
         if d.validate().is_err() {
             late.push((i, true));
+            state[i] = LATE;
             continue;
         }
         let k = usize::from(why.code() - 1);
@@ -669,6 +674,7 @@ fn exact_chunk(
             stats.fallbacks += 1;
             stats.fallback_reasons[k] += 1;
             late.push((i, false));
+            state[i] = LATE;
         }
     }
     // The vectors of every point (those written late are overwritten below).
@@ -684,7 +690,7 @@ fn exact_chunk(
     redo.sort_unstable();
     redo.dedup();
     for i in redo {
-        if late.iter().any(|&(j, _)| j == i) {
+        if state[i] == LATE {
             continue;
         }
         // The eigenvector formula cancels: the generic path answers the whole point. Counted under the
