@@ -475,20 +475,10 @@ fn exact_arrays<'py>(
             )))
         }
     };
-    if let Some(o) = out {
-        let given = (o.0.clone(), o.1.clone(), o.2.clone());
-        detached_batch(
-            py,
-            inputs,
-            Method::Exact,
-            which,
-            true,
-            per_second,
-            threads,
-            Some(o),
-        )?;
-        return Ok(given);
-    }
+    // With `out`, the caller's arrays hold the results and are returned as they are.
+    let given = out
+        .as_ref()
+        .map(|o| (o.0.clone(), o.1.clone(), o.2.clone()));
     let (shape, b) = detached_batch(
         py,
         inputs,
@@ -497,8 +487,11 @@ fn exact_arrays<'py>(
         true,
         per_second,
         threads,
-        None,
+        out,
     )?;
+    if let Some(given) = given {
+        return Ok(given);
+    }
     let b = b.ok_or_else(|| PyValueError::new_err("internal: no results"))?;
     let mut vshape = shape.clone();
     vshape.push(6);
