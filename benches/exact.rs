@@ -9,49 +9,17 @@
 //! Throughput is reported per airplane; benches/README.md holds the figures.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::batch::{self, BatchOptions};
 use phugoid_core::exact::{self, structured};
 use phugoid_core::system::system_matrix;
-use phugoid_core::{Complex64, Derivatives};
-use phugoid_suite::{Columns, Family};
+use phugoid_core::Derivatives;
+use phugoid_suite::{Columns, Family, Outputs};
 use std::hint::black_box;
 
 const SEED: u64 = 2026;
 
 fn airplanes(n: usize) -> Vec<Derivatives> {
     phugoid_suite::derivatives(SEED, n)
-}
-
-/// Output buffers for `n` points (phugoid and short period, with vectors).
-struct Buffers {
-    re: Vec<f64>,
-    im: Vec<f64>,
-    status: Vec<u8>,
-    vector: Vec<Complex64>,
-}
-
-impl Buffers {
-    fn new(n: usize) -> Self {
-        Self {
-            re: vec![0.0; n],
-            im: vec![0.0; n],
-            status: vec![0; n],
-            vector: vec![Complex64::new(0.0, 0.0); 6 * n],
-        }
-    }
-
-    fn output(&mut self, with_vector: bool) -> ModeOutput<'_> {
-        ModeOutput {
-            re: &mut self.re,
-            im: &mut self.im,
-            status: &mut self.status,
-            vector: if with_vector {
-                Some(&mut self.vector)
-            } else {
-                None
-            },
-        }
-    }
 }
 
 fn solvers(c: &mut Criterion) {
@@ -124,8 +92,8 @@ fn group(c: &mut Criterion, name: &str, ds: &[Derivatives]) {
                 .count()
         })
     });
-    let mut ph = Buffers::new(N);
-    let mut sp = Buffers::new(N);
+    let mut ph = Outputs::new(N);
+    let mut sp = Outputs::new(N);
     let single = BatchOptions::single_thread();
     g.bench_function("batch_phugoid_values_1thread", |b| {
         b.iter(|| batch::exact_phugoid(&cols.view(), ph.output(false), &single))
@@ -154,7 +122,7 @@ fn batch_scaling(c: &mut Criterion) {
     g.sample_size(10);
     for n in [1_000usize, 100_000] {
         let cols = Columns::new(&airplanes(n));
-        let mut ph = Buffers::new(n);
+        let mut ph = Outputs::new(n);
         g.throughput(Throughput::Elements(n as u64));
         g.bench_with_input(
             BenchmarkId::new("batch_phugoid_vectors_1thread", n),

@@ -6,11 +6,11 @@
 //! of `REPEATS` runs. 10^7 points are the 10^6 generated airplanes repeated ten times (generation would
 //! otherwise dominate the run), which changes nothing for a per-point cost.
 
-use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::batch::{self, BatchOptions};
 use phugoid_core::exact;
 use phugoid_core::system::system_matrix;
-use phugoid_core::{Complex64, Derivatives};
-use phugoid_suite::{Columns, Family};
+use phugoid_core::Derivatives;
+use phugoid_suite::{Columns, Family, Outputs};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -30,38 +30,14 @@ fn ns_per_point(n: usize, repeats: usize, mut f: impl FnMut()) -> f64 {
         / n as f64
 }
 
-/// Output buffers, allocated once per table so that the timed runs do not measure page faults.
-struct Out {
-    re: Vec<f64>,
-    im: Vec<f64>,
-    status: Vec<u8>,
-    vector: Vec<Complex64>,
-}
-
-impl Out {
-    fn new(n: usize) -> Self {
-        Self {
-            re: vec![0.0; n],
-            im: vec![0.0; n],
-            status: vec![0u8; n],
-            vector: vec![Complex64::new(0.0, 0.0); 6 * n],
-        }
-    }
-}
-
 fn batch_run(
     cols: &Columns,
-    out: &mut Out,
+    out: &mut Outputs,
     vectors: bool,
     options: &BatchOptions,
 ) -> batch::BatchStats {
-    let o = ModeOutput {
-        re: &mut out.re,
-        im: &mut out.im,
-        status: &mut out.status,
-        vector: vectors.then_some(&mut out.vector[..]),
-    };
-    let stats = batch::exact_phugoid(&cols.view(), o, options).unwrap_or_default();
+    let stats =
+        batch::exact_phugoid(&cols.view(), out.output(vectors), options).unwrap_or_default();
     black_box(&out.re);
     stats
 }
@@ -95,7 +71,7 @@ fn table(
     let t_solve = ns_per_point(n, 1, || {
         black_box(ds.iter().filter_map(|d| exact::solve(d).ok()).count());
     });
-    let mut out = Out::new(n);
+    let mut out = Outputs::new(n);
     batch_run(&cols, &mut out, true, single);
     let t_values = ns_per_point(n, REPEATS, || {
         batch_run(&cols, &mut out, false, single);
@@ -184,7 +160,7 @@ fn main() {
     let scaling = |set: &[Derivatives], n: usize| {
         let points: Vec<Derivatives> = set.iter().copied().cycle().take(n).collect();
         let c = Columns::new(&points);
-        let mut out_c = Out::new(n);
+        let mut out_c = Outputs::new(n);
         let repeats = if n <= 100_000 { 10 * REPEATS } else { 2 };
         ns_per_point(n, repeats, || {
             batch_run(&c, &mut out_c, true, &single);

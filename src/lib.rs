@@ -268,3 +268,40 @@ impl Columns {
         }
     }
 }
+
+/// Output buffers for one mode of [`phugoid_core::batch`]: allocated once, lent as a
+/// [`phugoid_core::batch::ModeOutput`] for each run (benches reuse them so that the timed runs do not
+/// measure page faults).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outputs {
+    /// Real parts of the dominant roots.
+    pub re: Vec<f64>,
+    /// Imaginary parts of the dominant roots.
+    pub im: Vec<f64>,
+    /// Status codes.
+    pub status: Vec<u8>,
+    /// Eigenvectors, six per point.
+    pub vector: Vec<phugoid_core::Complex64>,
+}
+
+impl Outputs {
+    /// Buffers for `n` points.
+    pub fn new(n: usize) -> Self {
+        Self {
+            re: vec![0.0; n],
+            im: vec![0.0; n],
+            status: vec![0; n],
+            vector: vec![phugoid_core::Complex64::new(0.0, 0.0); 6 * n],
+        }
+    }
+
+    /// The buffers as a batch output, with or without the eigenvectors.
+    pub fn output(&mut self, with_vector: bool) -> phugoid_core::batch::ModeOutput<'_> {
+        phugoid_core::batch::ModeOutput {
+            re: &mut self.re,
+            im: &mut self.im,
+            status: &mut self.status,
+            vector: with_vector.then_some(&mut self.vector[..]),
+        }
+    }
+}

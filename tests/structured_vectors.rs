@@ -4,11 +4,11 @@
 //! numbers as the single solve, whatever the thread count and chunk size.
 
 use nalgebra::Matrix4;
-use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::batch::{self, BatchOptions};
 use phugoid_core::exact::structured;
 use phugoid_core::system::{relative_residual, system_matrix};
 use phugoid_core::{Complex64, Derivatives};
-use phugoid_suite::Columns;
+use phugoid_suite::{Columns, Outputs};
 
 /// The 4x4 block of Eq. (1) in `(v, alpha, q, theta)`, written out from the equation.
 fn block(d: &Derivatives) -> Matrix4<f64> {
@@ -99,40 +99,20 @@ fn eigenvector_residuals_are_at_rounding_level() {
     eprintln!("worst relative residual {worst:e}");
 }
 
-struct Out {
-    re: Vec<f64>,
-    im: Vec<f64>,
-    status: Vec<u8>,
-    vector: Vec<Complex64>,
-}
-
-impl Out {
-    fn new(n: usize) -> Self {
-        Self {
-            re: vec![0.0; n],
-            im: vec![0.0; n],
-            status: vec![0; n],
-            vector: vec![Complex64::new(0.0, 0.0); 6 * n],
-        }
-    }
-    fn view(&mut self) -> ModeOutput<'_> {
-        ModeOutput {
-            re: &mut self.re,
-            im: &mut self.im,
-            status: &mut self.status,
-            vector: Some(&mut self.vector),
-        }
-    }
-}
-
 #[test]
 fn batch_matches_the_single_solve_for_any_threads_and_chunks() {
     let ds = phugoid_suite::derivatives(14, 5_003);
     let cols = Columns::new(&ds);
     let n = ds.len();
     let run = |options: BatchOptions| {
-        let (mut ph, mut sp) = (Out::new(n), Out::new(n));
-        let stats = batch::exact_modes(&cols.view(), ph.view(), Some(sp.view()), &options).unwrap();
+        let (mut ph, mut sp) = (Outputs::new(n), Outputs::new(n));
+        let stats = batch::exact_modes(
+            &cols.view(),
+            ph.output(true),
+            Some(sp.output(true)),
+            &options,
+        )
+        .unwrap();
         (ph.re, ph.im, ph.status, ph.vector, sp.re, sp.im, stats)
     };
     let reference = run(BatchOptions::single_thread());
