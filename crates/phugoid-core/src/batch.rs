@@ -743,7 +743,7 @@ fn vectors(
         let lr = lanes_of(&re[i0..i0 + VECTOR_LANES]);
         let li = lanes_of(&im[i0..i0 + VECTOR_LANES]);
         let (w, sound) = structured::raw_vector_lanes(&x, lr, li);
-        let (norm, zeta, pr, pi) = structured::normalization(&w);
+        let (norm2, zeta2, pr, pi) = structured::normalization(&w);
         let z = structured::rotated(&w, pr, pi);
         let dst = &mut flat[12 * i0..12 * (i0 + VECTOR_LANES)];
         for l in 0..VECTOR_LANES {
@@ -751,7 +751,7 @@ fn vectors(
                 dst[12 * l + j] = z[j].0[l];
             }
         }
-        let ok = (Lanes::splat(1e-12) * norm).lt(zeta) & sound & norm.finite();
+        let ok = structured::anchored(norm2, zeta2) & sound & norm2.finite();
         if !Lanes::all(ok) {
             exceptions.extend((0..VECTOR_LANES).filter(|&l| ok.0[l] == 0).map(|l| i0 + l));
         }

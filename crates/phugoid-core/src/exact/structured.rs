@@ -80,9 +80,11 @@ use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
 /// Bairstow steps on the phugoid factor from the low-frequency quadratic in the first stage, for every
 /// airplane ([`Stage::Fast`]). The start is off by about `(omega_ph / omega_sp)^2` (1e-4 for a
-/// conventional airplane), so quadratic convergence reaches rounding level in three; the fourth is the
-/// convergence test. What has not converged is retried by [`Stage::Thorough`].
-pub const PHUGOID_ITERATIONS: usize = 4;
+/// conventional airplane), so quadratic convergence reaches rounding level in three; the last is the
+/// convergence test. The fifth lets a start some percent off converge here too: on the generated airplanes
+/// it halves the points left to [`Stage::Thorough`] (12% with four steps, 6% with five), which costs more
+/// than the step.
+pub const PHUGOID_ITERATIONS: usize = 5;
 
 /// Bairstow steps of [`Stage::Thorough`] (from the same start: modes less well separated, a start some
 /// percent off).
@@ -857,16 +859,22 @@ pub(crate) fn raw_vector_lanes<T: Real>(x: &[T; 8], lr: T, li: T) -> ([T; 12], T
     // R_x,alpha alpha - R_g theta. Equal to D(lambda) at an eigenvalue; the one with the smaller relative
     // rounding error (terms' scale over the result) is used.
     let (tr, ti) = (rxa * ar - rg * thr, rxa * ai - rg * thi);
-    let (er, ei) = (lr - rx, li);
-    let inv_e = T::splat(1.0) / (er * er + ei * ei);
-    let (wr, wi) = complex_mul(tr, ti, er * inv_e, -ei * inv_e);
     let d_scale = m2 + s.abs() * modulus + p.abs();
     let t_scale = rxa.abs() * (ar.abs() + ai.abs()) + rg * (thr.abs() + thi.abs());
     let d2 = dr * dr + di * di;
     let t2 = tr * tr + ti * ti;
-    let use_row1 = (d2 * t_scale * t_scale).lt(t2 * d_scale * d_scale) & wr.finite() & wi.finite();
-    let vr = T::select(use_row1, wr, dr);
-    let vi = T::select(use_row1, wi, di);
+    let row1_better = (d2 * t_scale * t_scale).lt(t2 * d_scale * d_scale);
+    // The division is done only where some lane takes row 1 (rare: the short period of a weakly
+    // speed-coupled airplane); each lane's value is the same either way.
+    let (vr, vi) = if T::all(!row1_better) {
+        (dr, di)
+    } else {
+        let (er, ei) = (lr - rx, li);
+        let inv_e = T::splat(1.0) / (er * er + ei * ei);
+        let (wr, wi) = complex_mul(tr, ti, er * inv_e, -ei * inv_e);
+        let use_row1 = row1_better & wr.finite() & wi.finite();
+        (T::select(use_row1, wr, dr), T::select(use_row1, wi, di))
+    };
     let (xir, xii) = complex_mul(vr, vi, ir, ii);
     let (zr, zi) = complex_mul(ar - thr, ai - thi, ir, ii);
     let scale = d_scale
@@ -891,9 +899,11 @@ pub fn eigenvector(d: &Derivatives, lambda: Complex64) -> Option<Eigenvector> {
     normalized(&w, sound)
 }
 
-/// The paper normalization's factors of a raw vector `w` ([`raw_vector_lanes`]): `|w|`, `|zeta|` and the
+/// The paper normalization's factors of a raw vector `w` ([`raw_vector_lanes`]): `|w|^2`, `|zeta|^2` and the
 /// phase `conj(zeta) / (|zeta| |w|)`, lane-wise (the batch's vector pass uses the same function, so that
-/// its vectors are bit for bit those of [`eigenvector`]).
+/// its vectors are bit for bit those of [`eigenvector`]). The phase takes one square root, of
+/// `|zeta|^2 |w|^2`; it is not finite where that product overflows or underflows, and the caller then
+/// normalizes otherwise.
 #[inline(always)]
 pub(crate) fn normalization<T: Real>(w: &[T; 12]) -> (T, T, T, T) {
     let mut norm2 = w[0] * w[0];
@@ -901,10 +911,17 @@ pub(crate) fn normalization<T: Real>(w: &[T; 12]) -> (T, T, T, T) {
         norm2 = norm2 + *c * *c;
     }
     let (zr, zi) = (w[8], w[9]);
-    let zeta = (zr * zr + zi * zi).sqrt();
-    let norm = norm2.sqrt();
-    let f = T::splat(1.0) / (zeta * norm);
-    (norm, zeta, zr * f, -zi * f)
+    let zeta2 = zr * zr + zi * zi;
+    let f = T::splat(1.0) / (zeta2 * norm2).sqrt();
+    (norm2, zeta2, zr * f, -zi * f)
+}
+
+/// Where the phase of [`normalization`] anchors the vector: Δζ not (nearly) zero, `|zeta| > 1e-12 |w|`,
+/// and `|zeta|^2 |w|^2` a normal finite number (so that the phase is finite and not zero).
+#[inline(always)]
+pub(crate) fn anchored<T: Real>(norm2: T, zeta2: T) -> T::Mask {
+    let product = zeta2 * norm2;
+    (T::splat(1e-24) * norm2).lt(zeta2) & product.finite() & T::splat(f64::MIN_POSITIVE).lt(product)
 }
 
 /// `w` (interleaved `[re, im]`) times the phase `pr + i pi` of [`normalization`], lane-wise, with the
@@ -925,11 +942,11 @@ pub(crate) fn rotated<T: Real>(w: &[T; 12], pr: T, pi: T) -> [T; 12] {
 /// [`normalization`]'s phase); where Δζ is (nearly) zero, [`normalize`] picks another anchor. `None` where
 /// the formula cancels (`sound` false) or the vector is not finite.
 pub(crate) fn normalized(w: &[f64; 12], sound: bool) -> Option<Eigenvector> {
-    let (norm, zeta, pr, pi) = normalization(w);
-    if !(sound && norm.is_finite()) {
+    let (norm2, zeta2, pr, pi) = normalization(w);
+    if !(sound && norm2.is_finite()) {
         return None;
     }
-    if zeta > 1e-12 * norm {
+    if anchored(norm2, zeta2) {
         let z = rotated(w, pr, pi);
         Some(Eigenvector::from_fn(|k, _| {
             Complex64::new(z[2 * k], z[2 * k + 1])
