@@ -376,6 +376,7 @@ fn batch_counts_the_second_tier_and_matches_the_single_solve() {
         let options = BatchOptions {
             threads: Some(threads),
             chunk_size: chunk,
+            ..BatchOptions::default()
         };
         let stats = batch::exact_modes(&view, ph, Some(sp), &options).unwrap();
         (stats, re, im, st, v, sre, sim)

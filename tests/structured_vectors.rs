@@ -4,7 +4,7 @@
 //! numbers as the single solve, whatever the thread count and chunk size.
 
 use nalgebra::Matrix4;
-use phugoid_core::batch::{self, BatchOptions};
+use phugoid_core::batch::{self, BatchOptions, VectorStores};
 use phugoid_core::exact::structured;
 use phugoid_core::system::{relative_residual, system_matrix};
 use phugoid_core::{Complex64, Derivatives};
@@ -120,14 +120,20 @@ fn batch_matches_the_single_solve_for_any_threads_and_chunks() {
         BatchOptions {
             threads: Some(2),
             chunk_size: 7,
+            vector_stores: VectorStores::Streaming,
+            ..BatchOptions::default()
         },
         BatchOptions {
             threads: None,
             chunk_size: 1000,
+            vector_stores: VectorStores::Streaming,
+            ..BatchOptions::default()
         },
         BatchOptions {
             threads: Some(3),
             chunk_size: 1,
+            vector_stores: VectorStores::Cached,
+            ..BatchOptions::default()
         },
     ] {
         let other = run(options);
@@ -153,6 +159,52 @@ fn batch_matches_the_single_solve_for_any_threads_and_chunks() {
                 "{d:?}: component {k}: {b} vs {}",
                 v[k]
             );
+        }
+    }
+}
+
+/// `vectors_of_real_pairs = false` (the Python array convention): NaN vectors exactly where a mode is a real
+/// pair, the same bits elsewhere, with ordinary and with streaming stores.
+#[test]
+fn real_pair_vectors_are_nan_when_asked() {
+    let ds = phugoid_suite::derivatives(15, 3_001);
+    let cols = Columns::new(&ds);
+    let n = ds.len();
+    let run = |options: BatchOptions| {
+        let (mut ph, mut sp) = (Outputs::new(n), Outputs::new(n));
+        batch::exact_modes(
+            &cols.view(),
+            ph.output(true),
+            Some(sp.output(true)),
+            &options,
+        )
+        .unwrap();
+        (ph, sp)
+    };
+    let (ph, sp) = run(BatchOptions::single_thread());
+    for stores in [VectorStores::Cached, VectorStores::Streaming] {
+        let (ph2, sp2) = run(BatchOptions {
+            vector_stores: stores,
+            vectors_of_real_pairs: false,
+            ..BatchOptions::single_thread()
+        });
+        for (a, b) in [(&ph, &ph2), (&sp, &sp2)] {
+            assert_eq!(a.status, b.status);
+            let mut real = 0;
+            for i in 0..n {
+                let (va, vb) = (&a.vector[6 * i..6 * i + 6], &b.vector[6 * i..6 * i + 6]);
+                if a.status[i] == batch::status::REAL {
+                    real += 1;
+                    assert!(
+                        vb.iter().all(|z| z.re.is_nan() && z.im.is_nan()),
+                        "point {i}"
+                    );
+                    assert!(va.iter().all(|z| z.re.is_finite()), "point {i}");
+                } else {
+                    assert_eq!(va, vb, "point {i}, {stores:?}");
+                }
+            }
+            assert!(real > 0, "the set has real pairs");
         }
     }
 }

@@ -17,7 +17,7 @@
 //! | code | name | `re`, `im` | vector |
 //! |---|---|---|---|
 //! | 0 | [`status::OSCILLATORY`] | upper root of the pair | its eigenvector |
-//! | 1 | [`status::REAL`] | larger real root, `im = 0` | its eigenvector (exact; NaN for approximations) |
+//! | 1 | [`status::REAL`] | larger real root, `im = 0` | its eigenvector (exact, unless [`BatchOptions::vectors_of_real_pairs`] is false; NaN for approximations) |
 //! | 2 | [`status::NOT_APPLICABLE`] | NaN: the approximation does not apply | NaN |
 //! | 3 | [`status::INVALID_INPUT`] | NaN: a derivative is not finite or `rg <= 0` | NaN |
 //! | 4 | [`status::SOLVER_FAILED`] | NaN: the generic eigen-solver did not converge | NaN |
@@ -34,6 +34,7 @@ use crate::error::InputError;
 use crate::exact::structured::{KernelRoots, Lanes, Real, Stage};
 use crate::exact::{self, structured, Fallback};
 use crate::mode::{ModeSolution, Roots};
+use crate::streaming::LineStream;
 use crate::system::Eigenvector;
 use crate::{Derivatives, Model};
 use num_complex::Complex64;
@@ -304,6 +305,12 @@ pub struct BatchOptions {
     pub threads: Option<usize>,
     /// Points per chunk (the unit of parallel work). Results do not depend on it.
     pub chunk_size: usize,
+    /// How eigenvectors are written (results do not depend on it).
+    pub vector_stores: VectorStores,
+    /// Whether the dominant root of a real pair gets its eigenvector (`true`, the default) or NaN (the
+    /// array convention of the Python package: a vector only for an oscillatory mode). Set here rather than
+    /// after the call so that a large streamed output is not touched twice.
+    pub vectors_of_real_pairs: bool,
 }
 
 impl Default for BatchOptions {
@@ -311,6 +318,40 @@ impl Default for BatchOptions {
         Self {
             threads: None,
             chunk_size: 4096,
+            vector_stores: VectorStores::Auto,
+            vectors_of_real_pairs: true,
+        }
+    }
+}
+
+/// How a batch writes its eigenvector outputs (96 bytes per point and mode): the values are the same.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum VectorStores {
+    /// [`VectorStores::Streaming`] when the call's vector output is at least [`STREAMING_BYTES`],
+    /// [`VectorStores::Cached`] below.
+    #[default]
+    Auto,
+    /// Ordinary stores: the vectors end in cache, for a consumer that reads them at once.
+    Cached,
+    /// Whole 64-byte lines with non-temporal stores (x86-64): written to memory without first being read
+    /// and without evicting the caches, about 3x less memory time for an output much larger than the caches
+    /// (see `streaming.rs`); a caller that evaluates a large output chunk by chunk says so here.
+    Streaming,
+}
+
+/// The vector output size from which [`VectorStores::Auto`] streams: well above a core's L2 cache, so
+/// that a consumer could not have read the vectors from cache anyway.
+pub const STREAMING_BYTES: usize = 16 << 20;
+
+impl VectorStores {
+    /// Whether an output of `points` eigenvectors is streamed.
+    pub fn streams(self, points: usize) -> bool {
+        match self {
+            VectorStores::Auto => {
+                points.saturating_mul(std::mem::size_of::<Eigenvector>()) >= STREAMING_BYTES
+            }
+            VectorStores::Cached => false,
+            VectorStores::Streaming => true,
         }
     }
 }
@@ -426,9 +467,13 @@ pub fn exact_modes(
         .enumerate()
         .map(|(k, (p, s))| (k * chunk, p, s))
         .collect();
+    let how = VectorWrite {
+        stream: options.vector_stores.streams(n),
+        real_pairs: options.vectors_of_real_pairs,
+    };
     let work = |(start, mut ph, mut sp): (usize, ModeOutput, Option<ModeOutput>)| {
         let end = start + ph.re.len();
-        exact_chunk(&cols.range(start, end), &mut ph, sp.as_mut())
+        exact_chunk(&cols.range(start, end), &mut ph, sp.as_mut(), how)
     };
     Ok(parallel(jobs, options, work))
 }
@@ -500,7 +545,7 @@ simd_dispatch! {
 simd_dispatch! {
     /// Pass 3 of [`exact_chunk`]: the closed-form eigenvectors of the roots in `re`, `im`; the points whose
     /// formula cancels are pushed to `redo`.
-    fn vector_pass(cols: &DerivativeColumns, re: &[f64], im: &[f64], out: &mut [Complex64], redo: &mut Vec<usize>)
+    fn vector_pass(cols: &DerivativeColumns, re: &[f64], im: &[f64], out: &mut [Complex64], redo: &mut Vec<usize>, how: VectorWrite)
         => vectors
 }
 
@@ -604,14 +649,37 @@ fn kernel_pass_inline(
     }
 }
 
+/// How a chunk writes its eigenvectors (from [`BatchOptions`]).
+#[derive(Debug, Clone, Copy)]
+struct VectorWrite {
+    /// Through a [`LineStream`] ([`VectorStores::Streaming`]).
+    stream: bool,
+    /// [`BatchOptions::vectors_of_real_pairs`].
+    real_pairs: bool,
+}
+
 /// Write both modes of point `i` from the generic path (values and vectors), or NaN with the status code
 /// of its error.
-fn write_generic(d: &Derivatives, i: usize, ph: &mut ModeOutput, sp: Option<&mut ModeOutput>) {
+fn write_generic(
+    d: &Derivatives,
+    i: usize,
+    ph: &mut ModeOutput,
+    sp: Option<&mut ModeOutput>,
+    how: VectorWrite,
+) {
+    let write = |out: &mut ModeOutput, mode: &ModeSolution| {
+        out.write_mode(i, mode);
+        if !how.real_pairs && matches!(mode.roots, Roots::Real(_)) {
+            if let Some(v) = out.vector.as_deref_mut() {
+                write_vector(&mut v[6 * i..6 * i + 6], None);
+            }
+        }
+    };
     match exact::solve_generic(d) {
         Ok(s) => {
-            ph.write_mode(i, &s.phugoid);
+            write(ph, &s.phugoid);
             if let Some(sp) = sp {
-                sp.write_mode(i, &s.short_period);
+                write(sp, &s.short_period);
             }
         }
         Err(e) => {
@@ -641,6 +709,7 @@ fn exact_chunk(
     cols: &DerivativeColumns,
     ph: &mut ModeOutput,
     mut sp: Option<&mut ModeOutput>,
+    how: VectorWrite,
 ) -> BatchStats {
     let n = cols.len();
     // Per point: 0 (the kernel answered), the Fallback code that sent it to the second tier, or LATE.
@@ -680,11 +749,11 @@ fn exact_chunk(
     // The vectors of every point (those written late are overwritten below).
     let mut redo = Vec::new();
     if let Some(v) = ph.vector.as_deref_mut() {
-        vector_pass(cols, ph.re, ph.im, v, &mut redo);
+        vector_pass(cols, ph.re, ph.im, v, &mut redo, how);
     }
     if let Some(sp) = sp.as_deref_mut() {
         if let Some(v) = sp.vector.as_deref_mut() {
-            vector_pass(cols, sp.re, sp.im, v, &mut redo);
+            vector_pass(cols, sp.re, sp.im, v, &mut redo, how);
         }
     }
     redo.sort_unstable();
@@ -715,7 +784,7 @@ fn exact_chunk(
                 sp.write_nan(i, status::INVALID_INPUT);
             }
         } else {
-            write_generic(&cols.get(i), i, ph, sp.as_deref_mut());
+            write_generic(&cols.get(i), i, ph, sp.as_deref_mut(), how);
         }
     }
     stats.count_status(ph);
@@ -724,7 +793,8 @@ fn exact_chunk(
 
 /// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk, straight-line over
 /// [`VECTOR_LANES`] points and stored as they are (the arithmetic of [`structured::eigenvector`], bit for
-/// bit); the few points where Δζ is (nearly) zero or the formula cancels are then done one by one by
+/// bit), with ordinary stores or through a [`LineStream`], and NaN for a real root unless `how.real_pairs`;
+/// the few points where Δζ is (nearly) zero or the formula cancels are then done one by one by
 /// [`structured::normalized`], and those where it cancels are pushed to `redo`.
 #[inline(always)]
 fn vectors(
@@ -733,10 +803,14 @@ fn vectors(
     im: &[f64],
     out: &mut [Complex64],
     redo: &mut Vec<usize>,
+    how: VectorWrite,
 ) {
     let n = re.len();
     let full = n - n % VECTOR_LANES;
     let flat: &mut [f64] = bytemuck::cast_slice_mut(out);
+    let stream = how.stream;
+    let (cached, streamed) = flat[..12 * full].split_at_mut(if stream { 0 } else { 12 * full });
+    let mut streamed = LineStream::new(streamed);
     let mut exceptions = Vec::new();
     for i0 in (0..full).step_by(VECTOR_LANES) {
         let x = lanes_at::<VECTOR_LANES>(cols, i0);
@@ -744,20 +818,43 @@ fn vectors(
         let li = lanes_of(&im[i0..i0 + VECTOR_LANES]);
         let (w, sound) = structured::raw_vector_lanes(&x, lr, li);
         let (norm2, zeta2, pr, pi) = structured::normalization(&w);
-        let z = structured::rotated(&w, pr, pi);
-        let dst = &mut flat[12 * i0..12 * (i0 + VECTOR_LANES)];
-        for l in 0..VECTOR_LANES {
-            for j in 0..12 {
-                dst[12 * l + j] = z[j].0[l];
+        let mut z = structured::rotated(&w, pr, pi);
+        let oscillatory = li.ne(Lanes::splat(0.0));
+        if !how.real_pairs && !Lanes::all(oscillatory) {
+            let nan = Lanes::splat(f64::NAN);
+            for c in &mut z {
+                *c = Lanes::select(oscillatory, *c, nan);
             }
         }
+        let mut points = [0.0; 12 * VECTOR_LANES];
+        for l in 0..VECTOR_LANES {
+            for j in 0..12 {
+                points[12 * l + j] = z[j].0[l];
+            }
+        }
+        if stream {
+            streamed.push(&points);
+        } else {
+            cached[12 * i0..12 * (i0 + VECTOR_LANES)].copy_from_slice(&points);
+        }
         let ok = structured::anchored(norm2, zeta2) & sound & norm2.finite();
+        // (A real root whose vector is NaN anyway needs no second look.)
+        let ok = if how.real_pairs {
+            ok
+        } else {
+            ok | !oscillatory
+        };
         if !Lanes::all(ok) {
             exceptions.extend((0..VECTOR_LANES).filter(|&l| ok.0[l] == 0).map(|l| i0 + l));
         }
     }
+    streamed.finish();
     exceptions.extend(full..n);
     for i in exceptions {
+        if !how.real_pairs && im[i] == 0.0 {
+            out[6 * i..6 * i + 6].fill(Complex64::new(f64::NAN, f64::NAN));
+            continue;
+        }
         let (w, sound) = structured::raw_vector(&cols.array(i), re[i], im[i]);
         match structured::normalized(&w, sound) {
             Some(v) => out[6 * i..6 * i + 6].copy_from_slice(v.as_slice()),

@@ -31,6 +31,7 @@ pub mod error;
 pub mod exact;
 pub mod mode;
 pub mod spec;
+mod streaming;
 pub mod sweep;
 pub mod system;
 pub mod units;

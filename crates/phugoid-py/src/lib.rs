@@ -24,7 +24,7 @@ use form::Form;
 use inputs::Inputs;
 use numpy::ndarray::{ArrayViewD, IxDyn};
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
-use phugoid_core::batch::{self, BatchOptions, ModeOutput};
+use phugoid_core::batch::{self, BatchOptions, ModeOutput, VectorStores};
 use phugoid_core::units::{Meters, MetersPerSecond};
 use phugoid_core::{Analysis, Complex64, Error, Method, Model, PerTau, ReferenceScales};
 use pyo3::exceptions::PyValueError;
@@ -168,6 +168,12 @@ fn run_batch_into(
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let scales = soa.scales();
     let cd_over_cl = soa.cd_over_cl();
+    // The core sees one chunk at a time: whether to stream is decided on the whole output.
+    let vector_stores = if VectorStores::Auto.streams(n) {
+        VectorStores::Streaming
+    } else {
+        VectorStores::Cached
+    };
     let chunk = |start: usize,
                  ev: &mut [Complex64],
                  vector: Option<&mut [Complex64]>,
@@ -186,6 +192,9 @@ fn run_batch_into(
         let options = BatchOptions {
             threads: Some(1),
             chunk_size: m.max(1),
+            vector_stores,
+            // The array convention: a vector only for an oscillatory mode.
+            vectors_of_real_pairs: false,
         };
         let done = match (method, mode) {
             (Method::Exact, ExactMode::ShortPeriod) => {
@@ -248,14 +257,7 @@ fn run_batch_into(
     } = dest;
     let result = match vectors {
         Some(v) => parallel::for_chunks(ev, v, 6, st, serial, |start, ev, v, st| {
-            chunk(start, ev, Some(&mut *v), st)?;
-            // The core gives the vector of a real pair's dominant root too; the array convention is NaN.
-            for (k, &s) in st.iter().enumerate() {
-                if s != status::OSCILLATORY {
-                    v[6 * k..6 * k + 6].fill(NAN);
-                }
-            }
-            Ok(())
+            chunk(start, ev, Some(v), st)
         }),
         None => {
             let mut unit = vec![(); n];

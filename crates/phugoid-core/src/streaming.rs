@@ -1,0 +1,153 @@
+//! Writing a large output front to back with streaming (non-temporal) stores.
+//!
+//! An ordinary store to memory that is not in cache first reads the line it writes into (read for
+//! ownership): writing an output much larger than the caches moves every byte twice. A non-temporal store
+//! of a whole 64-byte line goes to memory without that read and without evicting the working set. On the
+//! machines the benches ran on, writing 96 bytes per point (an eigenvector) into a 96 MB output takes 11.5
+//! ns per point with ordinary stores and 4 ns with whole-line non-temporal ones (SSE2 `movntpd`, four per
+//! line, on 64-byte aligned lines); a line written partly by each kind is slower than either, so
+//! [`LineStream`] writes only whole aligned lines this way and the ragged ends with ordinary stores.
+//!
+//! Only worth it for outputs larger than the caches that are not read again at once: the batch decides
+//! ([`crate::batch::VectorStores`]). Elsewhere than x86-64 the stores are ordinary ones.
+
+/// `f64`s per 64-byte cache line.
+const LINE: usize = 8;
+
+/// A writer that fills `dst` front to back: [`LineStream::push`] appends values, whole 64-byte aligned
+/// lines are written with non-temporal stores, the partial first and last lines with ordinary ones
+/// ([`LineStream::finish`] writes what is pending and fences the non-temporal stores, so that whoever
+/// reads `dst` after it, on any thread, sees them).
+pub(crate) struct LineStream<'a> {
+    dst: &'a mut [f64],
+    /// Elements of `dst` written so far.
+    pos: usize,
+    /// Elements before the first 64-byte boundary of `dst` (written with ordinary stores).
+    head: usize,
+    /// Values pushed but not yet written (fewer than a line; they start at `pos`).
+    pending: [f64; LINE],
+    pending_len: usize,
+}
+
+impl<'a> LineStream<'a> {
+    pub(crate) fn new(dst: &'a mut [f64]) -> Self {
+        let misalignment = (dst.as_ptr() as usize / std::mem::size_of::<f64>()) % LINE;
+        let head = ((LINE - misalignment) % LINE).min(dst.len());
+        Self {
+            dst,
+            pos: 0,
+            head,
+            pending: [0.0; LINE],
+            pending_len: 0,
+        }
+    }
+
+    /// Append `values` after what was pushed before. Panics if they go past the end of `dst`.
+    #[inline(always)]
+    pub(crate) fn push(&mut self, values: &[f64]) {
+        let mut rest = values;
+        // The head, up to the first line boundary.
+        while self.pos < self.head && !rest.is_empty() {
+            self.dst[self.pos] = rest[0];
+            self.pos += 1;
+            rest = &rest[1..];
+        }
+        if rest.is_empty() {
+            return;
+        }
+        // Complete the pending line.
+        if self.pending_len > 0 {
+            let take = (LINE - self.pending_len).min(rest.len());
+            self.pending[self.pending_len..self.pending_len + take].copy_from_slice(&rest[..take]);
+            self.pending_len += take;
+            rest = &rest[take..];
+            if self.pending_len < LINE {
+                return;
+            }
+            let line = self.pending;
+            self.line(&line);
+            self.pending_len = 0;
+        }
+        let mut lines = rest.chunks_exact(LINE);
+        for line in &mut lines {
+            self.line(line);
+        }
+        let tail = lines.remainder();
+        self.pending[..tail.len()].copy_from_slice(tail);
+        self.pending_len = tail.len();
+    }
+
+    /// One whole line at `pos` (a 64-byte boundary, by construction of `head`).
+    #[inline(always)]
+    fn line(&mut self, line: &[f64]) {
+        let dst = &mut self.dst[self.pos..self.pos + LINE];
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::x86_64::{_mm_loadu_pd, _mm_stream_pd};
+            debug_assert_eq!(dst.as_ptr() as usize % 64, 0);
+            for k in 0..LINE / 2 {
+                // SAFETY: `dst` and `line` hold LINE elements (slice bounds above); `dst` is 64-byte
+                // aligned, so every pair is 16-byte aligned as movntpd requires; SSE2 is part of x86-64.
+                unsafe {
+                    _mm_stream_pd(
+                        dst.as_mut_ptr().add(2 * k),
+                        _mm_loadu_pd(line.as_ptr().add(2 * k)),
+                    )
+                };
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        dst.copy_from_slice(line);
+        self.pos += LINE;
+    }
+
+    /// Write what is pending (ordinary stores) and fence the non-temporal stores. Returns the number of
+    /// elements written.
+    pub(crate) fn finish(self) -> usize {
+        let end = self.pos + self.pending_len;
+        self.dst[self.pos..end].copy_from_slice(&self.pending[..self.pending_len]);
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: sfence has no preconditions (SSE, part of x86-64).
+        unsafe {
+            std::arch::x86_64::_mm_sfence()
+        };
+        end
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every offset of the destination against a line, every push size: the values land in order, nothing
+    /// before or after the written range is touched.
+    #[test]
+    fn writes_in_order_at_any_alignment_and_push_size() {
+        let mut backing = vec![-1.0; 400];
+        for offset in 0..LINE {
+            for push in [1, 3, 8, 12, 48, 50] {
+                for total in [0, 5, 64, 191, 300] {
+                    backing.fill(-1.0);
+                    let dst = &mut backing[offset..offset + total];
+                    let mut s = LineStream::new(dst);
+                    let values: Vec<f64> = (0..total).map(|i| i as f64).collect();
+                    for block in values.chunks(push) {
+                        s.push(block);
+                    }
+                    assert_eq!(s.finish(), total);
+                    for (i, &x) in backing.iter().enumerate() {
+                        let expected = if (offset..offset + total).contains(&i) {
+                            (i - offset) as f64
+                        } else {
+                            -1.0
+                        };
+                        assert_eq!(
+                            x, expected,
+                            "offset {offset}, push {push}, total {total}, at {i}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
