@@ -549,13 +549,18 @@ simd_dispatch! {
         => vectors
 }
 
-/// One kernel stage over a lane group.
+/// One kernel stage over a lane group (`resume`: see [`structured::kernel_stage`]).
 #[inline(always)]
-fn lane_stage(polish_sp: bool, stage: Stage, x: &[Lanes<LANES>; 8]) -> KernelRoots<Lanes<LANES>> {
+fn lane_stage(
+    polish_sp: bool,
+    stage: Stage,
+    x: &[Lanes<LANES>; 8],
+    resume: &[Lanes<LANES>; 2],
+) -> KernelRoots<Lanes<LANES>> {
     if polish_sp {
-        structured::kernel_stage::<Lanes<LANES>, true>(stage, x)
+        structured::kernel_stage::<Lanes<LANES>, true>(stage, x, resume)
     } else {
-        structured::kernel_stage::<Lanes<LANES>, false>(stage, x)
+        structured::kernel_stage::<Lanes<LANES>, false>(stage, x, resume)
     }
 }
 
@@ -595,11 +600,12 @@ fn kernel_pass_inline(
     // Stage 1 for every point; the points it declines with a reason a later stage retries are gathered
     // (per stage) and run again in full lane groups; what is left over runs one by one. (The kernel is
     // called here, not in a closure: a closure would not be compiled with this function's target features.)
-    let mut retry: Vec<usize> = Vec::new();
+    // Each point to retry with the iterate its stage reached ([`KernelRoots::resume`]).
+    let mut retry: Vec<(usize, [f64; 2])> = Vec::new();
     let mut put = |stage: Stage,
                    index: &dyn Fn(usize) -> usize,
                    k: KernelRoots<Lanes<LANES>>,
-                   retry: &mut Vec<usize>| {
+                   retry: &mut Vec<(usize, [f64; 2])>| {
         for l in 0..LANES {
             let r = KernelRoots {
                 ph_re: k.ph_re.0[l],
@@ -609,10 +615,11 @@ fn kernel_pass_inline(
                 sp_im: k.sp_im.0[l],
                 sp_re2: k.sp_re2.0[l],
                 reason: k.reason.0[l],
+                resume: [k.resume[0].0[l], k.resume[1].0[l]],
             };
             let i = index(l);
             if stage.retry(r.reason).is_some() {
-                retry.push(i);
+                retry.push((i, r.resume));
             }
             // As `structured::kernel`: a failed dominant-root stage keeps the reason before it.
             if r.reason == 0.0 || stage != Stage::Dominant {
@@ -620,28 +627,31 @@ fn kernel_pass_inline(
             }
         }
     };
+    let no_resume = [Lanes([0.0; LANES]); 2];
     for i0 in (0..full).step_by(LANES) {
-        let k = lane_stage(polish_sp, Stage::Fast, &lanes_at(cols, i0));
+        let k = lane_stage(polish_sp, Stage::Fast, &lanes_at(cols, i0), &no_resume);
         put(Stage::Fast, &|l| i0 + l, k, &mut retry);
     }
     let c = cols.columns();
-    let mut single: Vec<(usize, Stage)> = (full..n).map(|i| (i, Stage::Fast)).collect();
+    let mut single: Vec<(usize, Stage, [f64; 2])> =
+        (full..n).map(|i| (i, Stage::Fast, [0.0; 2])).collect();
     for stage in [Stage::Thorough, Stage::Dominant] {
         let points = std::mem::take(&mut retry);
         let gathered = points.len() - points.len() % LANES;
         for g in points[..gathered].chunks_exact(LANES) {
-            let x = std::array::from_fn(|j| Lanes(std::array::from_fn(|l| c[j][g[l]])));
-            let k = lane_stage(polish_sp, stage, &x);
-            put(stage, &|l| g[l], k, &mut retry);
+            let x = std::array::from_fn(|j| Lanes(std::array::from_fn(|l| c[j][g[l].0])));
+            let resume = std::array::from_fn(|j| Lanes(std::array::from_fn(|l| g[l].1[j])));
+            let k = lane_stage(polish_sp, stage, &x, &resume);
+            put(stage, &|l| g[l].0, k, &mut retry);
         }
-        single.extend(points[gathered..].iter().map(|&i| (i, stage)));
+        single.extend(points[gathered..].iter().map(|&(i, r)| (i, stage, r)));
     }
     // The rest one by one, each from the stage it has reached, through the stages after it.
-    for (i, from) in single {
+    for (i, from, resume) in single {
         let k = if polish_sp {
-            structured::kernel_from::<true>(&cols.array(i), from)
+            structured::kernel_from::<true>(&cols.array(i), from, resume)
         } else {
-            structured::kernel_from::<false>(&cols.array(i), from)
+            structured::kernel_from::<false>(&cols.array(i), from, resume)
         };
         if let Some(k) = k {
             write(i, k);

@@ -86,9 +86,10 @@ use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 /// than the step.
 pub const PHUGOID_ITERATIONS: usize = 5;
 
-/// Bairstow steps of [`Stage::Thorough`] (from the same start: modes less well separated, a start some
-/// percent off).
+/// Bairstow steps of [`Stage::Thorough`] in all, counting the [`PHUGOID_ITERATIONS`] of the first stage it
+/// resumes from (modes less well separated, a start some percent off).
 pub const THOROUGH_ITERATIONS: usize = 9;
+const _: () = assert!(THOROUGH_ITERATIONS > PHUGOID_ITERATIONS);
 
 /// Bairstow steps polishing the short-period factor from the deflated quartic (already accurate to about
 /// the phugoid factor's relative error times the mode separation).
@@ -545,6 +546,9 @@ pub(crate) struct KernelRoots<T> {
     pub sp_re2: T,
     /// 0, or a [`Fallback`] code, as a float.
     pub reason: T,
+    /// The phugoid factor's iterate `(u, v)` at the end of the stage, before the identification: where
+    /// [`Stage::Thorough`] resumes a point the first stage declined.
+    pub resume: [T; 2],
 }
 
 /// The stages of the structured kernel, each run only on the points the one before declines with a reason
@@ -555,7 +559,8 @@ pub(crate) enum Stage {
     /// Every point: [`PHUGOID_ITERATIONS`] Bairstow steps from the low-frequency quadratic; the
     /// short-period factor polished only when both modes are wanted.
     Fast = 0,
-    /// [`THOROUGH_ITERATIONS`] steps from the same start, the short-period factor always polished and the
+    /// The first stage's iteration resumed ([`KernelRoots::resume`]) to [`THOROUGH_ITERATIONS`] steps in
+    /// all (the same iterates as that many from the start), the short-period factor always polished and the
     /// identification decided on the two converged factors: modes not well separated.
     Thorough = 1,
     /// From [`dominant_start`]: a phugoid among three small roots (statically unstable airplanes).
@@ -581,11 +586,12 @@ impl Stage {
 pub(crate) fn kernel_stage<T: Real, const POLISH_SP: bool>(
     stage: Stage,
     x: &[T; 8],
+    resume: &[T; 2],
 ) -> KernelRoots<T> {
     match stage {
-        Stage::Fast => kernel_lanes::<T, POLISH_SP, 0>(x),
-        Stage::Thorough => kernel_lanes::<T, POLISH_SP, 1>(x),
-        Stage::Dominant => kernel_lanes::<T, POLISH_SP, 2>(x),
+        Stage::Fast => kernel_lanes::<T, POLISH_SP, 0>(x, resume),
+        Stage::Thorough => kernel_lanes::<T, POLISH_SP, 1>(x, resume),
+        Stage::Dominant => kernel_lanes::<T, POLISH_SP, 2>(x, resume),
     }
 }
 
@@ -594,25 +600,27 @@ pub(crate) fn kernel_stage<T: Real, const POLISH_SP: bool>(
 /// stage's that ran, except that a failed [`Stage::Dominant`] reports [`Stage::Thorough`]'s.
 #[inline(always)]
 pub(crate) fn kernel<const POLISH_SP: bool>(x: &[f64; 8]) -> KernelRoots<f64> {
-    match kernel_from::<POLISH_SP>(x, Stage::Fast) {
+    match kernel_from::<POLISH_SP>(x, Stage::Fast, [0.0; 2]) {
         Some(k) => k,
         // Not reached: the first stage always gives roots or a reason.
-        None => kernel_stage::<f64, POLISH_SP>(Stage::Fast, x),
+        None => kernel_stage::<f64, POLISH_SP>(Stage::Fast, x, &[0.0; 2]),
     }
 }
 
-/// [`kernel`] from stage `from` on; `None` where `from` is [`Stage::Dominant`] and it declines (the
-/// caller keeps what the stage before gave).
+/// [`kernel`] from stage `from` on (`resume`: the first stage's [`KernelRoots::resume`] when `from` is
+/// [`Stage::Thorough`]); `None` where `from` is [`Stage::Dominant`] and it declines (the caller keeps what
+/// the stage before gave).
 #[inline(always)]
 pub(crate) fn kernel_from<const POLISH_SP: bool>(
     x: &[f64; 8],
     from: Stage,
+    resume: [f64; 2],
 ) -> Option<KernelRoots<f64>> {
     let mut stage = from;
-    let mut k = kernel_stage::<f64, POLISH_SP>(stage, x);
+    let mut k = kernel_stage::<f64, POLISH_SP>(stage, x, &resume);
     let mut keep = (k.reason == 0.0 || stage != Stage::Dominant).then_some(k);
     while let Some(next) = stage.retry(k.reason) {
-        k = kernel_stage::<f64, POLISH_SP>(next, x);
+        k = kernel_stage::<f64, POLISH_SP>(next, x, &k.resume);
         if k.reason == 0.0 || next != Stage::Dominant {
             keep = Some(k);
         }
@@ -668,10 +676,12 @@ fn real_newton<T: Real>(c: &[T; 4], mut x: T) -> T {
 #[cfg_attr(debug_assertions, inline(never))]
 pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
     x: &[T; 8],
+    resume: &[T; 2],
 ) -> KernelRoots<T> {
     const { assert!(STAGE <= Stage::Dominant as u8) };
     let dominant = STAGE == Stage::Dominant as u8;
     let fast = STAGE == Stage::Fast as u8;
+    let thorough = STAGE == Stage::Thorough as u8;
     // Every stage but the first polishes the short-period factor.
     let polish = POLISH_SP || !fast;
     let c = quartic_lanes(x);
@@ -682,18 +692,30 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
     // high-order terms dropped: relative error of order (omega_ph / omega_sp)^2), polished by Bairstow;
     // or, in [`Stage::Dominant`], the short-period factor from [`dominant_start`] (the identification below then
     // swaps the two).
+    // [`Stage::Thorough`] resumes the first stage's iterate as it is (a start the first stage accepted;
+    // where that iterate diverged, this one does too and the point is declined as not converged).
     let (u0, v0) = if dominant {
         dominant_start(&c)
+    } else if thorough {
+        (resume[0], resume[1])
     } else {
         let inv_c2 = T::splat(1.0) / c[1];
         (c[2] * inv_c2, c[3] * inv_c2)
     };
-    let start_ok = u0.finite() & v0.finite();
-    let (u0, v0) = (T::select(start_ok, u0, zero), T::select(start_ok, v0, zero));
+    let start_ok = if thorough {
+        zero.le(zero)
+    } else {
+        u0.finite() & v0.finite()
+    };
+    let (u0, v0) = if thorough {
+        (u0, v0)
+    } else {
+        (T::select(start_ok, u0, zero), T::select(start_ok, v0, zero))
+    };
     let start = Factor::start(u0, v0);
     let ph = match STAGE {
         0 => start.steps::<PHUGOID_ITERATIONS>(&c),
-        1 => start.steps::<THOROUGH_ITERATIONS>(&c),
+        1 => start.steps::<{ THOROUGH_ITERATIONS - PHUGOID_ITERATIONS }>(&c),
         _ => start.steps::<DOMINANT_BAIRSTOW_ITERATIONS>(&c),
     };
     let ph_converged = ph.converged();
@@ -822,6 +844,7 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
         sp_im,
         sp_re2,
         reason,
+        resume: [ph.u, ph.v],
     }
 }
 
