@@ -6,7 +6,7 @@
 //! of `REPEATS` runs. 10^7 points are the 10^6 generated airplanes repeated ten times (generation would
 //! otherwise dominate the run), which changes nothing for a per-point cost.
 
-use phugoid_core::batch::{self, BatchOptions};
+use phugoid_core::batch::{self, BatchOptions, VectorStores};
 use phugoid_core::exact;
 use phugoid_core::system::system_matrix;
 use phugoid_core::Derivatives;
@@ -15,7 +15,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 const SEED: u64 = 2026;
-const REPEATS: usize = 3;
+const REPEATS: usize = 5;
 
 /// Best wall time of `REPEATS` runs of `f`, in ns per point.
 fn ns_per_point(n: usize, repeats: usize, mut f: impl FnMut()) -> f64 {
@@ -76,9 +76,21 @@ fn table(
     let t_values = ns_per_point(n, REPEATS, || {
         batch_run(&cols, &mut out, false, single);
     });
-    let t_vectors = ns_per_point(n, REPEATS, || {
-        batch_run(&cols, &mut out, true, single);
-    });
+    // Streaming stores (the default from 16 MB of vectors) and ordinary ones, interleaved round by round so
+    // that a slow spell of the machine does not favour either.
+    let cached = BatchOptions {
+        vector_stores: VectorStores::Cached,
+        ..*single
+    };
+    let (mut t_vectors, mut t_cached) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..REPEATS {
+        t_vectors = t_vectors.min(ns_per_point(n, 1, || {
+            batch_run(&cols, &mut out, true, single);
+        }));
+        t_cached = t_cached.min(ns_per_point(n, 1, || {
+            batch_run(&cols, &mut out, true, &cached);
+        }));
+    }
     let t_pool = ns_per_point(n, REPEATS, || {
         batch_run(&cols, &mut out, true, pool);
     });
@@ -100,6 +112,10 @@ fn table(
     row("`exact::solve` per airplane (both modes, vectors)", t_solve);
     row("batch phugoid, values, 1 thread", t_values);
     row("batch phugoid + vector, 1 thread", t_vectors);
+    row(
+        "batch phugoid + vector, 1 thread, ordinary stores",
+        t_cached,
+    );
     row(
         &format!("batch phugoid + vector, {threads} threads"),
         t_pool,
