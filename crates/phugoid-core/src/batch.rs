@@ -564,6 +564,98 @@ fn lane_stage(
     }
 }
 
+/// Lane `l` of a lane group's result.
+#[inline(always)]
+fn lane(k: &KernelRoots<Lanes<LANES>>, l: usize) -> KernelRoots<f64> {
+    KernelRoots {
+        ph_re: k.ph_re.0[l],
+        ph_im: k.ph_im.0[l],
+        ph_re2: k.ph_re2.0[l],
+        sp_re: k.sp_re.0[l],
+        sp_im: k.sp_im.0[l],
+        sp_re2: k.sp_re2.0[l],
+        reason: k.reason.0[l],
+        resume: [k.resume[0].0[l], k.resume[1].0[l]],
+    }
+}
+
+/// The status code of a dominant root's imaginary part.
+#[inline(always)]
+fn root_status(im: f64) -> u8 {
+    if im == 0.0 {
+        status::REAL
+    } else {
+        status::OSCILLATORY
+    }
+}
+
+/// The kernel's roots of point `i` into the outputs, its [`Fallback`] code into `state`.
+#[inline(always)]
+fn write_kernel(
+    i: usize,
+    k: &KernelRoots<f64>,
+    ph: &mut ModeOutput,
+    sp: Option<&mut ModeOutput>,
+    state: &mut [u8],
+) {
+    ph.re[i] = k.ph_re;
+    ph.im[i] = k.ph_im;
+    ph.status[i] = root_status(k.ph_im);
+    state[i] = k.reason as u8;
+    if let Some(sp) = sp {
+        // The dominant real root is the larger one.
+        sp.re[i] = if k.sp_im == 0.0 {
+            k.sp_re.max(k.sp_re2)
+        } else {
+            k.sp_re
+        };
+        sp.im[i] = k.sp_im;
+        sp.status[i] = root_status(k.sp_im);
+    }
+}
+
+/// The first stage's results for the lane group at `i0`, as [`write_kernel`] writes each lane but in
+/// whole-group stores (lane by lane, the writes cost a third of the kernel pass), and the lanes to retry,
+/// with their iterates, onto `retry`.
+#[inline(always)]
+fn write_group(
+    i0: usize,
+    k: &KernelRoots<Lanes<LANES>>,
+    ph: &mut ModeOutput,
+    sp: Option<&mut ModeOutput>,
+    state: &mut [u8],
+    retry: &mut Vec<(usize, [f64; 2])>,
+) {
+    let range = i0..i0 + LANES;
+    ph.re[range.clone()].copy_from_slice(&k.ph_re.0);
+    ph.im[range.clone()].copy_from_slice(&k.ph_im.0);
+    for (s, &im) in ph.status[range.clone()].iter_mut().zip(&k.ph_im.0) {
+        *s = root_status(im);
+    }
+    for (s, &r) in state[range].iter_mut().zip(&k.reason.0) {
+        *s = r as u8;
+    }
+    if let Some(sp) = sp {
+        for l in 0..LANES {
+            let r = lane(k, l);
+            sp.re[i0 + l] = if r.sp_im == 0.0 {
+                r.sp_re.max(r.sp_re2)
+            } else {
+                r.sp_re
+            };
+            sp.im[i0 + l] = r.sp_im;
+            sp.status[i0 + l] = root_status(r.sp_im);
+        }
+    }
+    if !Lanes::all(k.reason.le(Lanes::splat(0.0))) {
+        for l in 0..LANES {
+            if Stage::Fast.retry(k.reason.0[l]).is_some() {
+                retry.push((i0 + l, [k.resume[0].0[l], k.resume[1].0[l]]));
+            }
+        }
+    }
+}
+
 // Index loops over several parallel slices are the structure-of-arrays form the vectorizer wants.
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
@@ -576,61 +668,15 @@ fn kernel_pass_inline(
     let n = cols.len();
     let full = n - n % LANES;
     let polish_sp = sp.is_some();
-    let mut write = |i: usize, k: KernelRoots<f64>| {
-        ph.re[i] = k.ph_re;
-        ph.im[i] = k.ph_im;
-        ph.status[i] = if k.ph_im == 0.0 {
-            status::REAL
-        } else {
-            status::OSCILLATORY
-        };
-        state[i] = k.reason as u8;
-        if let Some(sp) = sp.as_deref_mut() {
-            let real = k.sp_im == 0.0;
-            // The dominant real root is the larger one.
-            sp.re[i] = if real { k.sp_re.max(k.sp_re2) } else { k.sp_re };
-            sp.im[i] = k.sp_im;
-            sp.status[i] = if real {
-                status::REAL
-            } else {
-                status::OSCILLATORY
-            };
-        }
-    };
     // Stage 1 for every point; the points it declines with a reason a later stage retries are gathered
-    // (per stage) and run again in full lane groups; what is left over runs one by one. (The kernel is
-    // called here, not in a closure: a closure would not be compiled with this function's target features.)
-    // Each point to retry with the iterate its stage reached ([`KernelRoots::resume`]).
+    // (per stage, each with the iterate it reached: [`KernelRoots::resume`]) and run again in full lane
+    // groups; what is left over runs one by one. (The kernel is called here, not in a closure: a closure
+    // would not be compiled with this function's target features.)
     let mut retry: Vec<(usize, [f64; 2])> = Vec::new();
-    let mut put = |stage: Stage,
-                   index: &dyn Fn(usize) -> usize,
-                   k: KernelRoots<Lanes<LANES>>,
-                   retry: &mut Vec<(usize, [f64; 2])>| {
-        for l in 0..LANES {
-            let r = KernelRoots {
-                ph_re: k.ph_re.0[l],
-                ph_im: k.ph_im.0[l],
-                ph_re2: k.ph_re2.0[l],
-                sp_re: k.sp_re.0[l],
-                sp_im: k.sp_im.0[l],
-                sp_re2: k.sp_re2.0[l],
-                reason: k.reason.0[l],
-                resume: [k.resume[0].0[l], k.resume[1].0[l]],
-            };
-            let i = index(l);
-            if stage.retry(r.reason).is_some() {
-                retry.push((i, r.resume));
-            }
-            // As `structured::kernel`: a failed dominant-root stage keeps the reason before it.
-            if r.reason == 0.0 || stage != Stage::Dominant {
-                write(i, r);
-            }
-        }
-    };
     let no_resume = [Lanes([0.0; LANES]); 2];
     for i0 in (0..full).step_by(LANES) {
         let k = lane_stage(polish_sp, Stage::Fast, &lanes_at(cols, i0), &no_resume);
-        put(Stage::Fast, &|l| i0 + l, k, &mut retry);
+        write_group(i0, &k, ph, sp.as_deref_mut(), state, &mut retry);
     }
     let c = cols.columns();
     let mut single: Vec<(usize, Stage, [f64; 2])> =
@@ -642,7 +688,16 @@ fn kernel_pass_inline(
             let x = std::array::from_fn(|j| Lanes(std::array::from_fn(|l| c[j][g[l].0])));
             let resume = std::array::from_fn(|j| Lanes(std::array::from_fn(|l| g[l].1[j])));
             let k = lane_stage(polish_sp, stage, &x, &resume);
-            put(stage, &|l| g[l].0, k, &mut retry);
+            for (l, &(i, _)) in g.iter().enumerate() {
+                let r = lane(&k, l);
+                if stage.retry(r.reason).is_some() {
+                    retry.push((i, r.resume));
+                }
+                // As `structured::kernel`: a failed dominant-root stage keeps the reason before it.
+                if r.reason == 0.0 || stage != Stage::Dominant {
+                    write_kernel(i, &r, ph, sp.as_deref_mut(), state);
+                }
+            }
         }
         single.extend(points[gathered..].iter().map(|&(i, r)| (i, stage, r)));
     }
@@ -654,7 +709,7 @@ fn kernel_pass_inline(
             structured::kernel_from::<false>(&cols.array(i), from, resume)
         };
         if let Some(k) = k {
-            write(i, k);
+            write_kernel(i, &k, ph, sp.as_deref_mut(), state);
         }
     }
 }
