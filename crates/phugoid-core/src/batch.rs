@@ -614,9 +614,9 @@ fn write_kernel(
     }
 }
 
-/// The first stage's results for the lane group at `i0`, as [`write_kernel`] writes each lane but in
-/// whole-group stores (lane by lane, the writes cost a third of the kernel pass), and the lanes to retry,
-/// with their iterates, onto `retry`.
+/// The first stage's results for the lane group at `i0`, as [`write_kernel`] writes each lane but, for the
+/// phugoid alone, in whole-group stores (lane by lane, the writes cost a third of the kernel pass), and the
+/// lanes to retry, with their iterates, onto `retry`.
 #[inline(always)]
 fn write_group(
     i0: usize,
@@ -626,25 +626,20 @@ fn write_group(
     state: &mut [u8],
     retry: &mut Vec<(usize, [f64; 2])>,
 ) {
-    let range = i0..i0 + LANES;
-    ph.re[range.clone()].copy_from_slice(&k.ph_re.0);
-    ph.im[range.clone()].copy_from_slice(&k.ph_im.0);
-    for (s, &im) in ph.status[range.clone()].iter_mut().zip(&k.ph_im.0) {
-        *s = root_status(im);
-    }
-    for (s, &r) in state[range].iter_mut().zip(&k.reason.0) {
-        *s = r as u8;
-    }
     if let Some(sp) = sp {
+        // Both modes (the rarer call): lane by lane, as the later stages write.
         for l in 0..LANES {
-            let r = lane(k, l);
-            sp.re[i0 + l] = if r.sp_im == 0.0 {
-                r.sp_re.max(r.sp_re2)
-            } else {
-                r.sp_re
-            };
-            sp.im[i0 + l] = r.sp_im;
-            sp.status[i0 + l] = root_status(r.sp_im);
+            write_kernel(i0 + l, &lane(k, l), ph, Some(&mut *sp), state);
+        }
+    } else {
+        let range = i0..i0 + LANES;
+        ph.re[range.clone()].copy_from_slice(&k.ph_re.0);
+        ph.im[range.clone()].copy_from_slice(&k.ph_im.0);
+        for (s, &im) in ph.status[range.clone()].iter_mut().zip(&k.ph_im.0) {
+            *s = root_status(im);
+        }
+        for (s, &r) in state[range].iter_mut().zip(&k.reason.0) {
+            *s = r as u8;
         }
     }
     if !Lanes::all(k.reason.le(Lanes::splat(0.0))) {
