@@ -688,8 +688,7 @@ fn kernel_pass_inline(
                 if stage.retry(r.reason).is_some() {
                     retry.push((i, r.resume));
                 }
-                // As `structured::kernel`: a failed dominant-root stage keeps the reason before it.
-                if r.reason == 0.0 || stage != Stage::Dominant {
+                if stage.keeps(r.reason) {
                     write_kernel(i, &r, ph, sp.as_deref_mut(), state);
                 }
             }
@@ -727,13 +726,17 @@ fn write_generic(
     sp: Option<&mut ModeOutput>,
     how: VectorWrite,
 ) {
+    // A real pair's vector is NaN unless `how.real_pairs`.
     let write = |out: &mut ModeOutput, mode: &ModeSolution| {
-        out.write_mode(i, mode);
-        if !how.real_pairs && matches!(mode.roots, Roots::Real(_)) {
-            if let Some(v) = out.vector.as_deref_mut() {
-                write_vector(&mut v[6 * i..6 * i + 6], None);
-            }
-        }
+        let keep = how.real_pairs || !matches!(mode.roots, Roots::Real(_));
+        let eigenvector = mode.eigenvector.filter(|_| keep);
+        out.write_mode(
+            i,
+            &ModeSolution {
+                eigenvector,
+                ..*mode
+            },
+        );
     };
     match exact::solve_generic(d) {
         Ok(s) => {
@@ -912,7 +915,7 @@ fn vectors(
     exceptions.extend(full..n);
     for i in exceptions {
         if !how.real_pairs && im[i] == 0.0 {
-            out[6 * i..6 * i + 6].fill(Complex64::new(f64::NAN, f64::NAN));
+            write_vector(&mut out[6 * i..6 * i + 6], None);
             continue;
         }
         let (w, sound) = structured::raw_vector(&cols.array(i), re[i], im[i]);

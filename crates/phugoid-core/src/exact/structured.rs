@@ -579,6 +579,13 @@ impl Stage {
             _ => None,
         }
     }
+
+    /// Whether this stage's result (`reason` its code) replaces what the stage before gave: always, except
+    /// that a failed [`Stage::Dominant`] keeps [`Stage::Thorough`]'s answer and reason.
+    #[inline(always)]
+    pub(crate) fn keeps(self, reason: f64) -> bool {
+        reason == 0.0 || self != Stage::Dominant
+    }
 }
 
 /// [`kernel_lanes`] at stage `stage` (a run-time value, for the scalar path).
@@ -618,10 +625,10 @@ pub(crate) fn kernel_from<const POLISH_SP: bool>(
 ) -> Option<KernelRoots<f64>> {
     let mut stage = from;
     let mut k = kernel_stage::<f64, POLISH_SP>(stage, x, &resume);
-    let mut keep = (k.reason == 0.0 || stage != Stage::Dominant).then_some(k);
+    let mut keep = stage.keeps(k.reason).then_some(k);
     while let Some(next) = stage.retry(k.reason) {
         k = kernel_stage::<f64, POLISH_SP>(next, x, &k.resume);
-        if k.reason == 0.0 || next != Stage::Dominant {
+        if next.keeps(k.reason) {
             keep = Some(k);
         }
         stage = next;
@@ -694,23 +701,17 @@ pub(crate) fn kernel_lanes<T: Real, const POLISH_SP: bool, const STAGE: u8>(
     // swaps the two).
     // [`Stage::Thorough`] resumes the first stage's iterate as it is (a start the first stage accepted;
     // where that iterate diverged, this one does too and the point is declined as not converged).
-    let (u0, v0) = if dominant {
-        dominant_start(&c)
-    } else if thorough {
-        (resume[0], resume[1])
+    let (u0, v0, start_ok) = if thorough {
+        (resume[0], resume[1], zero.le(zero))
     } else {
-        let inv_c2 = T::splat(1.0) / c[1];
-        (c[2] * inv_c2, c[3] * inv_c2)
-    };
-    let start_ok = if thorough {
-        zero.le(zero)
-    } else {
-        u0.finite() & v0.finite()
-    };
-    let (u0, v0) = if thorough {
-        (u0, v0)
-    } else {
-        (T::select(start_ok, u0, zero), T::select(start_ok, v0, zero))
+        let (u, v) = if dominant {
+            dominant_start(&c)
+        } else {
+            let inv_c2 = T::splat(1.0) / c[1];
+            (c[2] * inv_c2, c[3] * inv_c2)
+        };
+        let ok = u.finite() & v.finite();
+        (T::select(ok, u, zero), T::select(ok, v, zero), ok)
     };
     let start = Factor::start(u0, v0);
     let ph = match STAGE {
