@@ -221,6 +221,22 @@ pub fn derivatives(seed: u64, n: usize) -> Vec<Derivatives> {
         .collect()
 }
 
+/// A statically unstable derivative set (in the order of `Derivatives::NAMES`) from which Bairstow's
+/// iteration converges from neither the low-frequency quadratic nor the dominant root: the structured
+/// kernel declines it (`Fallback::NoConvergence`) and the second tier answers it. Found among the generated
+/// airplanes; shared by `tests/structured_fallback.rs` (the reason) and `tests/structured_polished.rs` (its
+/// 50-digit eigenvalues).
+pub const UNCONVERGED_UNSTABLE: [f64; 8] = [
+    -0.00035206033002052367,
+    -0.001662774666852779,
+    -2.5542836375352504e-5,
+    0.0008298045489384593,
+    0.00024737726655668353,
+    -0.020120195489535662,
+    0.0008946842699610256,
+    -0.04379086225026726,
+];
+
 /// Owned derivative columns (structure of arrays) for [`phugoid_core::batch`].
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Columns {

@@ -49,16 +49,7 @@ fn cases() -> Vec<(Fallback, Derivatives, &'static str)> {
         ),
         (
             Fallback::NoConvergence,
-            d([
-                -0.00035206033002052367,
-                -0.001662774666852779,
-                -2.5542836375352504e-5,
-                0.0008298045489384593,
-                0.00024737726655668353,
-                -0.020120195489535662,
-                0.0008946842699610256,
-                -0.04379086225026726,
-            ]),
+            d(phugoid_suite::UNCONVERGED_UNSTABLE),
             "statically unstable: Bairstow's iteration converges from neither the low-frequency \
              quadratic nor the dominant root",
         ),

@@ -223,16 +223,7 @@ fn cases() -> Vec<Case> {
         Case {
             why: "statically unstable: neither start converges (second tier)",
             path: Path::Polished(Fallback::NoConvergence),
-            x: [
-                -0.00035206033002052367,
-                -0.001662774666852779,
-                -2.5542836375352504e-5,
-                0.0008298045489384593,
-                0.00024737726655668353,
-                -0.020120195489535662,
-                0.0008946842699610256,
-                -0.04379086225026726,
-            ],
+            x: phugoid_suite::UNCONVERGED_UNSTABLE,
             reference: &[
                 (0.0028711400275201811653, 0.0),
                 (-0.0015052022279012697683, 0.0025991935422454915191),
