@@ -209,6 +209,67 @@ fn real_pair_vectors_are_nan_when_asked() {
     }
 }
 
+/// `batch::oscillatory_roots`: `re + i im` exactly where the status is oscillatory, NaN + NaN i everywhere
+/// else, the same bits with ordinary and with streaming stores at every offset of the output against a
+/// cache line, and an error naming the slice of the wrong length.
+#[test]
+fn oscillatory_roots_are_the_upper_roots_and_nan_elsewhere() {
+    let ds = phugoid_suite::derivatives(17, 1_003);
+    let cols = Columns::new(&ds);
+    let n = ds.len();
+    let mut ph = Outputs::new(n);
+    let mut sp = Outputs::new(n);
+    batch::exact_modes(
+        &cols.view(),
+        ph.output(false),
+        Some(sp.output(false)),
+        &BatchOptions::single_thread(),
+    )
+    .unwrap();
+    let mut seen = [0usize; 5];
+    for mode in [&ph, &sp] {
+        let mut backing = vec![Complex64::new(-1.0, -1.0); n + 8];
+        for offset in 0..4 {
+            for stores in [VectorStores::Cached, VectorStores::Streaming] {
+                backing.fill(Complex64::new(-1.0, -1.0));
+                let dst = &mut backing[offset..offset + n];
+                batch::oscillatory_roots(&mode.re, &mode.im, &mode.status, dst, stores).unwrap();
+                for i in 0..n {
+                    let z = dst[i];
+                    if mode.status[i] == batch::status::OSCILLATORY {
+                        assert!(mode.im[i] > 0.0);
+                        assert_eq!(
+                            (z.re.to_bits(), z.im.to_bits()),
+                            (mode.re[i].to_bits(), mode.im[i].to_bits()),
+                            "point {i}"
+                        );
+                    } else {
+                        assert!(z.re.is_nan() && z.im.is_nan(), "point {i}: {z}");
+                    }
+                    seen[usize::from(mode.status[i])] += 1;
+                }
+                let outside = backing[..offset].iter().chain(&backing[offset + n..]);
+                assert!(outside
+                    .into_iter()
+                    .all(|&z| z == Complex64::new(-1.0, -1.0)));
+            }
+        }
+    }
+    assert!(
+        seen[batch::status::OSCILLATORY as usize] > 0 && seen[batch::status::REAL as usize] > 0
+    );
+    let mut short = vec![Complex64::new(0.0, 0.0); n];
+    let err = batch::oscillatory_roots(
+        &ph.re,
+        &ph.im[1..],
+        &ph.status,
+        &mut short,
+        VectorStores::Auto,
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("oscillatory_roots.im"), "{err}");
+}
+
 #[test]
 fn weakly_speed_coupled_short_period_vector_is_at_rounding_level() {
     // Found by tests/properties.rs: R_z and R_M small, R_x = R_x,alpha = 0, so the short-period roots lie

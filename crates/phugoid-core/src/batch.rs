@@ -346,10 +346,13 @@ pub const STREAMING_BYTES: usize = 16 << 20;
 impl VectorStores {
     /// Whether an output of `points` eigenvectors is streamed.
     pub fn streams(self, points: usize) -> bool {
+        self.streams_bytes(points.saturating_mul(std::mem::size_of::<Eigenvector>()))
+    }
+
+    /// Whether an output of `bytes` is streamed.
+    fn streams_bytes(self, bytes: usize) -> bool {
         match self {
-            VectorStores::Auto => {
-                points.saturating_mul(std::mem::size_of::<Eigenvector>()) >= STREAMING_BYTES
-            }
+            VectorStores::Auto => bytes >= STREAMING_BYTES,
             VectorStores::Cached => false,
             VectorStores::Streaming => true,
         }
@@ -421,10 +424,16 @@ impl BatchStats {
     }
 
     fn count_status(&mut self, out: &ModeOutput) {
-        for &s in out.status.iter() {
-            if let Some(c) = self.by_status.get_mut(usize::from(s)) {
-                *c += 1;
-            }
+        // One vectorized count per code: a histogram's increments of one counter in memory, point after
+        // point, chain through store-to-load forwarding (several cycles each, 4% of a phugoid batch).
+        // (Counted in bytes over blocks of 255 points, which vectorize 16 or more to an instruction.)
+        for (code, c) in self.by_status.iter_mut().enumerate() {
+            let code = code as u8;
+            *c += out
+                .status
+                .chunks(255)
+                .map(|b| usize::from(b.iter().fold(0u8, |k, &s| k + u8::from(s == code))))
+                .sum::<usize>();
         }
     }
 }
@@ -784,7 +793,20 @@ fn exact_chunk(
     };
     // Points to be written after the vector pass: invalid (true) or for the generic path (false).
     let mut late: Vec<(usize, bool)> = Vec::new();
-    for i in 0..n {
+    // (The blocks the kernel answered whole are skipped in one vectorized test each.)
+    const BLOCK: usize = 64;
+    let blocks: Vec<usize> = (0..n.div_ceil(BLOCK))
+        .filter(|&k| {
+            state[k * BLOCK..n.min(k * BLOCK + BLOCK)]
+                .iter()
+                .fold(0, |any, &s| any | s)
+                != 0
+        })
+        .collect();
+    for i in blocks
+        .into_iter()
+        .flat_map(|k| k * BLOCK..n.min(k * BLOCK + BLOCK))
+    {
         let Some(why) = Fallback::from_code(state[i]) else {
             continue;
         };
@@ -896,7 +918,7 @@ fn vectors(
             }
         }
         if stream {
-            streamed.push(&points);
+            streamed.push_block(&points);
         } else {
             cached[12 * i0..12 * (i0 + VECTOR_LANES)].copy_from_slice(&points);
         }
@@ -923,6 +945,74 @@ fn vectors(
             Some(v) => out[6 * i..6 * i + 6].copy_from_slice(v.as_slice()),
             None => redo.push(i),
         }
+    }
+}
+
+/// The oscillatory roots of a mode's output as complex numbers, the array convention of the Python
+/// package: `re[i] + i im[i]` where `status[i]` is [`status::OSCILLATORY`], NaN + NaN i elsewhere, into `dst`
+/// (one per point). With [`VectorStores::Streaming`] (or `Auto` and at least [`STREAMING_BYTES`] of output)
+/// through streaming stores, for an output too large to be read back from cache; the values are the same.
+///
+/// Errors for slices of unequal lengths (naming the slice).
+pub fn oscillatory_roots(
+    re: &[f64],
+    im: &[f64],
+    status: &[u8],
+    dst: &mut [Complex64],
+    stores: VectorStores,
+) -> Result<(), InputError> {
+    let n = dst.len();
+    for (name, len) in [("re", re.len()), ("im", im.len()), ("status", status.len())] {
+        if len != n {
+            return Err(InputError::new(
+                format!("oscillatory_roots.{name} (length)"),
+                len as f64,
+                "the length of the output",
+            ));
+        }
+    }
+    let stream = stores.streams_bytes(std::mem::size_of_val(dst));
+    complex_roots(re, im, status, bytemuck::cast_slice_mut(dst), stream);
+    Ok(())
+}
+
+simd_dispatch! {
+    /// The loop of [`oscillatory_roots`] into `flat` (`re, im` interleaved), compiled with blends (the
+    /// baseline target turns the selects into a branch per point).
+    fn complex_roots(re: &[f64], im: &[f64], status: &[u8], flat: &mut [f64], stream: bool)
+        => complex_roots_inline
+}
+
+#[inline(always)]
+fn complex_roots_inline(re: &[f64], im: &[f64], status: &[u8], flat: &mut [f64], stream: bool) {
+    // Blocks of two cache lines, selected branch-free through bit masks (a branch per point, or stores
+    // of single values that the line's loads then wait for, cost more than the rest of the loop).
+    const BLOCK: usize = 8;
+    let n = re.len();
+    let full = n - n % BLOCK;
+    let (cached, streamed) = flat[..2 * full].split_at_mut(if stream { 0 } else { 2 * full });
+    let mut streamed = LineStream::new(streamed);
+    for i0 in (0..full).step_by(BLOCK) {
+        let nan = f64::NAN.to_bits();
+        let mut line = [0.0; 2 * BLOCK];
+        for l in 0..BLOCK {
+            let keep = u64::from(status[i0 + l] == status::OSCILLATORY).wrapping_neg();
+            line[2 * l] = f64::from_bits((re[i0 + l].to_bits() & keep) | (nan & !keep));
+            line[2 * l + 1] = f64::from_bits((im[i0 + l].to_bits() & keep) | (nan & !keep));
+        }
+        if stream {
+            streamed.push_block(&line);
+        } else {
+            cached[2 * i0..2 * (i0 + BLOCK)].copy_from_slice(&line);
+        }
+    }
+    streamed.finish();
+    for i in full..n {
+        flat[2 * i..2 * i + 2].copy_from_slice(&if status[i] == status::OSCILLATORY {
+            [re[i], im[i]]
+        } else {
+            [f64::NAN; 2]
+        });
     }
 }
 

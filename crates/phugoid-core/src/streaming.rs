@@ -77,6 +77,49 @@ impl<'a> LineStream<'a> {
         self.pending_len = tail.len();
     }
 
+    /// [`LineStream::push`] for a block of whole lines' worth of values (`N` a multiple of 8), the form for
+    /// a loop that pushes one block per step: the block's offset against the lines (what is pending) is
+    /// the same at every push, and each of its eight values is a copy with fixed offsets that stays in
+    /// registers (the general push copies a run-time number of values: calls to `memmove`, or stores that
+    /// the next line's loads wait for).
+    #[inline(always)]
+    pub(crate) fn push_block<const N: usize>(&mut self, values: &[f64; N]) {
+        const { assert!(N.is_multiple_of(LINE)) };
+        if self.pos < self.head {
+            // Only the first pushes, until the head is written.
+            return self.push(values);
+        }
+        match self.pending_len {
+            0 => self.block_at::<N, 0>(values),
+            1 => self.block_at::<N, 1>(values),
+            2 => self.block_at::<N, 2>(values),
+            3 => self.block_at::<N, 3>(values),
+            4 => self.block_at::<N, 4>(values),
+            5 => self.block_at::<N, 5>(values),
+            6 => self.block_at::<N, 6>(values),
+            _ => self.block_at::<N, 7>(values),
+        }
+    }
+
+    /// [`LineStream::push_block`] with `P` values pending (as many are pending after it).
+    #[inline(always)]
+    fn block_at<const N: usize, const P: usize>(&mut self, values: &[f64; N]) {
+        if P == 0 {
+            for line in values.chunks_exact(LINE) {
+                self.line(line);
+            }
+            return;
+        }
+        let mut first = [0.0; LINE];
+        first[..P].copy_from_slice(&self.pending[..P]);
+        first[P..].copy_from_slice(&values[..LINE - P]);
+        self.line(&first);
+        for k in 1..N / LINE {
+            self.line(&values[k * LINE - P..(k + 1) * LINE - P]);
+        }
+        self.pending[..P].copy_from_slice(&values[N - P..]);
+    }
+
     /// One whole line at `pos` (a 64-byte boundary, by construction of `head`).
     #[inline(always)]
     fn line(&mut self, line: &[f64]) {
@@ -118,6 +161,47 @@ impl<'a> LineStream<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Blocks of whole lines' worth of values, after a push of any size, at every offset of the destination:
+    /// the same values as the general push, nothing outside the range touched.
+    #[test]
+    fn blocks_write_in_order_at_any_alignment() {
+        let mut backing = vec![-1.0; 600];
+        for offset in 0..LINE {
+            for lead in [0, 1, 3, 7, 8, 13] {
+                for blocks in [0, 1, 5] {
+                    backing.fill(-1.0);
+                    let total = lead + 48 * blocks + 16 * blocks + 3;
+                    let dst = &mut backing[offset..offset + total];
+                    let mut s = LineStream::new(dst);
+                    let values: Vec<f64> = (0..total).map(|i| i as f64).collect();
+                    s.push(&values[..lead]);
+                    let mut at = lead;
+                    for _ in 0..blocks {
+                        let block: [f64; 48] = std::array::from_fn(|k| values[at + k]);
+                        s.push_block(&block);
+                        at += 48;
+                        let block: [f64; 16] = std::array::from_fn(|k| values[at + k]);
+                        s.push_block(&block);
+                        at += 16;
+                    }
+                    s.push(&values[at..]);
+                    assert_eq!(s.finish(), total);
+                    for (i, &x) in backing.iter().enumerate() {
+                        let expected = if (offset..offset + total).contains(&i) {
+                            (i - offset) as f64
+                        } else {
+                            -1.0
+                        };
+                        assert_eq!(
+                            x, expected,
+                            "offset {offset}, lead {lead}, blocks {blocks}, at {i}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     /// Every offset of the destination against a line, every push size: the values land in order, nothing
     /// before or after the written range is touched.

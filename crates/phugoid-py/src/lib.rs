@@ -45,8 +45,6 @@ pub mod status {
     }
 }
 
-const NAN: Complex64 = Complex64::new(f64::NAN, f64::NAN);
-
 /// Which exact mode `exact()` returns.
 #[derive(Clone, Copy, PartialEq)]
 enum ExactMode {
@@ -168,7 +166,8 @@ fn run_batch_into(
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let scales = soa.scales();
     let cd_over_cl = soa.cd_over_cl();
-    // The core sees one chunk at a time: whether to stream is decided on the whole output.
+    // The core sees one chunk at a time: whether to stream (the vectors and the eigenvalues) is decided on
+    // the whole output.
     let vector_stores = if VectorStores::Auto.streams(n) {
         VectorStores::Streaming
     } else {
@@ -214,40 +213,46 @@ fn run_batch_into(
             }
         };
         done.map_err(|e| (start, PyValueError::new_err(e.to_string())))?;
-        for (j, (e, s)) in ev.iter_mut().zip(st.iter()).enumerate() {
+        // The first error of the chunk, with its argument, value and index. At one point the checks come in
+        // this order: a point the core marked invalid, C_D/C_L not finite (checked even where the method
+        // does not use it: a NaN input is an error), reference scales not positive.
+        let ratio_at = |i: usize| match cd_over_cl {
+            Some(r) => phugoid_core::error::finite("derivatives.cd_over_cl", r[i]).map(|_| ()),
+            None => Ok(()),
+        };
+        let scales_at = |i: usize| {
+            scales
+                .map(|(v, c)| ReferenceScales::new(MetersPerSecond(v[i]), Meters(c[i])))
+                .transpose()
+        };
+        let invalid = st.iter().position(|&s| s == status::INVALID_INPUT);
+        let bad_ratio = cd_over_cl.and_then(|r| r[start..end].iter().position(|x| !x.is_finite()));
+        let bad_scale = scales.and_then(|_| (start..end).position(|i| scales_at(i).is_err()));
+        if let Some(j) = [invalid, bad_ratio, bad_scale].into_iter().flatten().min() {
             let i = start + j;
-            // The core marks invalid points; the first one is reported with its argument, value and index.
-            if *s == status::INVALID_INPUT {
-                return Err((
-                    i,
-                    match form.model(inputs, i) {
-                        Err(e) => inputs.locate(i, &e),
-                        Ok(_) => PyValueError::new_err(format!("point {i}: invalid input")),
-                    },
-                ));
-            }
-            // C_D/C_L is checked even where the method does not use it: a NaN input is an error.
-            if let Some(r) = cd_over_cl {
-                phugoid_core::error::finite("derivatives.cd_over_cl", r[i])
-                    .map_err(|e| (i, inputs.locate(i, &e)))?;
-            }
-            let scale = match scales {
-                Some((v, c)) => Some(
-                    ReferenceScales::new(MetersPerSecond(v[i]), Meters(c[i]))
-                        .map_err(|e| (i, inputs.locate(i, &e)))?,
-                ),
-                None => None,
-            };
-            *e = if *s == status::OSCILLATORY {
-                let l = Complex64::new(re[j], im[j]);
-                match (per_second, scale) {
-                    (true, Some(sc)) => sc.per_second(PerTau(l)).0,
-                    _ => l,
+            let error = if st[j] == status::INVALID_INPUT {
+                match form.model(inputs, i) {
+                    Err(e) => inputs.locate(i, &e),
+                    Ok(_) => PyValueError::new_err(format!("point {i}: invalid input")),
                 }
             } else {
-                NAN
+                match ratio_at(i).and_then(|_| scales_at(i)) {
+                    Err(e) => inputs.locate(i, &e),
+                    Ok(_) => PyValueError::new_err(format!("point {i}: invalid input")),
+                }
             };
+            return Err((i, error));
         }
+        if per_second {
+            for (j, i) in (start..end).enumerate() {
+                if let Ok(Some(sc)) = scales_at(i) {
+                    let l = sc.per_second(PerTau(Complex64::new(re[j], im[j]))).0;
+                    (re[j], im[j]) = (l.re, l.im);
+                }
+            }
+        }
+        batch::oscillatory_roots(&re, &im, st, ev, vector_stores)
+            .map_err(|e| (start, PyValueError::new_err(e.to_string())))?;
         Ok(())
     };
     let Dest {
