@@ -551,11 +551,118 @@ simd_dispatch! {
         => kernel_pass_inline
 }
 
-simd_dispatch! {
-    /// Pass 3 of [`exact_chunk`]: the closed-form eigenvectors of the roots in `re`, `im`; the points whose
-    /// formula cancels are pushed to `redo`.
-    fn vector_pass(cols: &DerivativeColumns, re: &[f64], im: &[f64], out: &mut [Complex64], redo: &mut Vec<usize>, how: VectorWrite)
-        => vectors
+/// Pass 3 of [`exact_chunk`]: the closed-form eigenvectors of the roots in `re`, `im`; the points whose
+/// formula cancels are pushed to `redo`. Eight lanes in explicit AVX-512 registers where the processor has
+/// them ([`crate::exact::avx512::F8`]), otherwise [`VECTOR_LANES`] compiled for AVX2 or the baseline (the
+/// same values bit for bit: see [`simd_dispatch`]).
+fn vector_pass(
+    cols: &DerivativeColumns,
+    re: &[f64],
+    im: &[f64],
+    out: &mut [Complex64],
+    redo: &mut Vec<usize>,
+    how: VectorWrite,
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx512f")]
+        fn avx512(
+            cols: &DerivativeColumns,
+            re: &[f64],
+            im: &[f64],
+            out: &mut [Complex64],
+            redo: &mut Vec<usize>,
+            how: VectorWrite,
+        ) {
+            vectors::<crate::exact::avx512::F8>(cols, re, im, out, redo, how)
+        }
+        #[target_feature(enable = "avx2")]
+        fn avx2(
+            cols: &DerivativeColumns,
+            re: &[f64],
+            im: &[f64],
+            out: &mut [Complex64],
+            redo: &mut Vec<usize>,
+            how: VectorWrite,
+        ) {
+            vectors::<Lanes<VECTOR_LANES>>(cols, re, im, out, redo, how)
+        }
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the processor supports AVX-512F, checked just above (F8 exists only in there).
+            return unsafe { avx512(cols, re, im, out, redo, how) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor supports AVX2, checked just above.
+            return unsafe { avx2(cols, re, im, out, redo, how) };
+        }
+    }
+    vectors::<Lanes<VECTOR_LANES>>(cols, re, im, out, redo, how)
+}
+
+/// A lane group of the vector pass: how it loads, how its vectors become point-major values, how it
+/// reads a lane's flag.
+trait VectorGroup: Real {
+    /// Points per group.
+    const POINTS: usize;
+    /// The group's vectors, point after point (`12 * POINTS` values).
+    type Block: AsRef<[f64]>;
+    /// Lanes `x[0..POINTS]`.
+    fn load(x: &[f64]) -> Self;
+    /// Components `z[2c] + i z[2c + 1]` of every lane, point-major.
+    fn point_major(z: &[Self; 12]) -> Self::Block;
+    /// The block through a [`LineStream`].
+    fn stream(s: &mut LineStream, block: &Self::Block);
+    /// Lane `l` of a mask.
+    fn lane(m: Self::Mask, l: usize) -> bool;
+}
+
+impl VectorGroup for Lanes<VECTOR_LANES> {
+    const POINTS: usize = VECTOR_LANES;
+    type Block = [f64; 12 * VECTOR_LANES];
+    #[inline(always)]
+    fn load(x: &[f64]) -> Self {
+        lanes_of(x)
+    }
+    #[inline(always)]
+    fn point_major(z: &[Self; 12]) -> Self::Block {
+        let mut points = [0.0; 12 * VECTOR_LANES];
+        for l in 0..VECTOR_LANES {
+            for j in 0..12 {
+                points[12 * l + j] = z[j].0[l];
+            }
+        }
+        points
+    }
+    #[inline(always)]
+    fn stream(s: &mut LineStream, block: &Self::Block) {
+        s.push_block(block);
+    }
+    #[inline(always)]
+    fn lane(m: Self::Mask, l: usize) -> bool {
+        m.0[l] != 0
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl VectorGroup for crate::exact::avx512::F8 {
+    const POINTS: usize = 8;
+    type Block = [f64; 96];
+    #[inline(always)]
+    fn load(x: &[f64]) -> Self {
+        Self::load(x)
+    }
+    #[inline(always)]
+    fn point_major(z: &[Self; 12]) -> Self::Block {
+        crate::exact::avx512::point_major(z)
+    }
+    #[inline(always)]
+    fn stream(s: &mut LineStream, block: &Self::Block) {
+        s.push_block(block);
+    }
+    #[inline(always)]
+    fn lane(m: Self::Mask, l: usize) -> bool {
+        m.0 & (1 << l) != 0
+    }
 }
 
 /// One kernel stage over a lane group (`resume`: see [`structured::kernel_stage`]).
@@ -876,13 +983,13 @@ fn exact_chunk(
     stats
 }
 
-/// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk, straight-line over
-/// [`VECTOR_LANES`] points and stored as they are (the arithmetic of [`structured::eigenvector`], bit for
-/// bit), with ordinary stores or through a [`LineStream`], and NaN for a real root unless `how.real_pairs`;
-/// the few points where Δζ is (nearly) zero or the formula cancels are then done one by one by
+/// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk, straight-line over lane groups
+/// `G` and stored as they are (the arithmetic of [`structured::eigenvector`], bit for bit), with ordinary
+/// stores or through a [`LineStream`], and NaN for a real root unless `how.real_pairs`; the few points
+/// where Δζ is (nearly) zero or the formula cancels are then done one by one by
 /// [`structured::normalized`], and those where it cancels are pushed to `redo`.
 #[inline(always)]
-fn vectors(
+fn vectors<G: VectorGroup>(
     cols: &DerivativeColumns,
     re: &[f64],
     im: &[f64],
@@ -891,36 +998,32 @@ fn vectors(
     how: VectorWrite,
 ) {
     let n = re.len();
-    let full = n - n % VECTOR_LANES;
+    let full = n - n % G::POINTS;
     let flat: &mut [f64] = bytemuck::cast_slice_mut(out);
     let stream = how.stream;
     let (cached, streamed) = flat[..12 * full].split_at_mut(if stream { 0 } else { 12 * full });
     let mut streamed = LineStream::new(streamed);
+    let c = cols.columns();
     let mut exceptions = Vec::new();
-    for i0 in (0..full).step_by(VECTOR_LANES) {
-        let x = lanes_at::<VECTOR_LANES>(cols, i0);
-        let lr = lanes_of(&re[i0..i0 + VECTOR_LANES]);
-        let li = lanes_of(&im[i0..i0 + VECTOR_LANES]);
+    for i0 in (0..full).step_by(G::POINTS) {
+        let x: [G; 8] = std::array::from_fn(|j| G::load(&c[j][i0..]));
+        let lr = G::load(&re[i0..]);
+        let li = G::load(&im[i0..]);
         let (w, sound) = structured::raw_vector_lanes(&x, lr, li);
         let (norm2, zeta2, pr, pi) = structured::normalization(&w);
         let mut z = structured::rotated(&w, pr, pi);
-        let oscillatory = li.ne(Lanes::splat(0.0));
-        if !how.real_pairs && !Lanes::all(oscillatory) {
-            let nan = Lanes::splat(f64::NAN);
+        let oscillatory = li.ne(G::splat(0.0));
+        if !how.real_pairs && !G::all(oscillatory) {
+            let nan = G::splat(f64::NAN);
             for c in &mut z {
-                *c = Lanes::select(oscillatory, *c, nan);
+                *c = G::select(oscillatory, *c, nan);
             }
         }
-        let mut points = [0.0; 12 * VECTOR_LANES];
-        for l in 0..VECTOR_LANES {
-            for j in 0..12 {
-                points[12 * l + j] = z[j].0[l];
-            }
-        }
+        let block = G::point_major(&z);
         if stream {
-            streamed.push_block(&points);
+            G::stream(&mut streamed, &block);
         } else {
-            cached[12 * i0..12 * (i0 + VECTOR_LANES)].copy_from_slice(&points);
+            cached[12 * i0..12 * (i0 + G::POINTS)].copy_from_slice(block.as_ref());
         }
         let ok = structured::anchored(norm2, zeta2) & sound & norm2.finite();
         // (A real root whose vector is NaN anyway needs no second look.)
@@ -929,8 +1032,8 @@ fn vectors(
         } else {
             ok | !oscillatory
         };
-        if !Lanes::all(ok) {
-            exceptions.extend((0..VECTOR_LANES).filter(|&l| ok.0[l] == 0).map(|l| i0 + l));
+        if !G::all(ok) {
+            exceptions.extend((0..G::POINTS).filter(|&l| !G::lane(ok, l)).map(|l| i0 + l));
         }
     }
     streamed.finish();
@@ -1086,4 +1189,89 @@ pub fn approx_phugoid(
         stats
     };
     Ok(parallel(jobs, options, work))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Airplanes about the paper's (every derivative scaled in [1/2, 2], R_M in +-1e-4), deterministic.
+    fn airplanes(n: usize) -> Vec<[f64; 8]> {
+        let paper = [
+            -0.00071, -0.00556, 0.0, 0.00278, 0.00030, -0.03151, -0.00220, -0.03212,
+        ];
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..n)
+            .map(|_| {
+                std::array::from_fn(|j| match j {
+                    2 => 2e-4 * uniform() - 1e-4,
+                    _ => paper[j] * 2f64.powf(2.0 * uniform() - 1.0),
+                })
+            })
+            .collect()
+    }
+
+    /// The vector pass as dispatched (eight explicit AVX-512 lanes where the processor has them) gives the
+    /// bits of the portable lane groups, for both modes' roots, either store kind, either real-pair rule.
+    #[test]
+    fn vector_pass_variants_agree_bit_for_bit() {
+        let n = 1_003;
+        let points = airplanes(n);
+        let columns: Vec<Vec<f64>> = (0..8)
+            .map(|j| points.iter().map(|p| p[j]).collect())
+            .collect();
+        let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
+        let mut roots = [(); 2].map(|_| (vec![0.0; n], vec![0.0; n], vec![0u8; n]));
+        let [(pr, pi, ps), (sr, si, ss)] = &mut roots;
+        let phugoid = ModeOutput {
+            re: pr,
+            im: pi,
+            status: ps,
+            vector: None,
+        };
+        let short_period = ModeOutput {
+            re: sr,
+            im: si,
+            status: ss,
+            vector: None,
+        };
+        exact_modes(
+            &cols,
+            phugoid,
+            Some(short_period),
+            &BatchOptions::single_thread(),
+        )
+        .unwrap();
+        let mut real = 0;
+        for (re, im, status) in &roots {
+            real += status.iter().filter(|&&s| s == status::REAL).count();
+            for stream in [false, true] {
+                for real_pairs in [false, true] {
+                    let how = VectorWrite { stream, real_pairs };
+                    let (mut a, mut b) = (
+                        vec![Complex64::default(); 6 * n],
+                        vec![Complex64::default(); 6 * n],
+                    );
+                    let (mut redo_a, mut redo_b) = (Vec::new(), Vec::new());
+                    vector_pass(&cols, re, im, &mut a, &mut redo_a, how);
+                    vectors::<Lanes<VECTOR_LANES>>(&cols, re, im, &mut b, &mut redo_b, how);
+                    assert_eq!(redo_a, redo_b);
+                    for i in 0..6 * n {
+                        assert_eq!(
+                            (a[i].re.to_bits(), a[i].im.to_bits()),
+                            (b[i].re.to_bits(), b[i].im.to_bits()),
+                            "element {i}, {how:?}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(real > 0, "the set has real pairs");
+    }
 }

@@ -1,0 +1,200 @@
+//! Eight airplanes in one AVX-512 register: [`F8`], the structured solver's [`Real`] arithmetic written
+//! with explicit instructions.
+//!
+//! [`super::structured::Lanes`] leaves the vectorization to the compiler, which does it well for the
+//! kernel's long chains of arithmetic but, in the eigenvector pass, computes the normalization's square
+//! roots and divisions lane by lane and moves the results through the stack (`perf annotate`: `vsqrtsd`,
+//! `vdivsd`, shuffles). `F8` makes every operation one instruction on eight lanes. Every operation is an
+//! IEEE operation on each lane (add, sub, mul, div, sqrt, compare, bitwise select), so results are bit for
+//! bit those of `f64` and `Lanes`.
+//!
+//! # Safety
+//! The type executes AVX-512F instructions whatever the context: a value of it exists only inside a
+//! function compiled with `#[target_feature(enable = "avx512f")]` and called after
+//! `is_x86_feature_detected!("avx512f")` (the batch's dispatch). Its methods are `#[inline(always)]`, so
+//! that they are compiled into that function.
+
+use super::structured::Real;
+use std::arch::x86_64::*;
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+/// Eight `f64` lanes (`__m512d`). See the module documentation for when it may be used.
+#[derive(Clone, Copy)]
+pub(crate) struct F8(__m512d);
+
+/// A lane mask of [`F8`]: bit `l` set where lane `l` is true.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) struct M8(pub __mmask8);
+
+macro_rules! binary {
+    ($tr:ident, $f:ident, $intrinsic:ident) => {
+        impl $tr for F8 {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                // SAFETY: AVX-512F is available wherever an F8 exists (module documentation).
+                F8(unsafe { $intrinsic(self.0, o.0) })
+            }
+        }
+    };
+}
+binary!(Add, add, _mm512_add_pd);
+binary!(Sub, sub, _mm512_sub_pd);
+binary!(Mul, mul, _mm512_mul_pd);
+binary!(Div, div, _mm512_div_pd);
+
+impl Neg for F8 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        // The sign bit flipped, as `-x` does (integer xor: the float xor is AVX-512DQ).
+        // SAFETY: AVX-512F (module documentation).
+        F8(unsafe {
+            _mm512_castsi512_pd(_mm512_xor_si512(
+                _mm512_castpd_si512(self.0),
+                _mm512_set1_epi64(i64::MIN),
+            ))
+        })
+    }
+}
+
+impl BitAnd for M8 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        M8(self.0 & o.0)
+    }
+}
+
+impl BitOr for M8 {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        M8(self.0 | o.0)
+    }
+}
+
+impl Not for M8 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        M8(!self.0)
+    }
+}
+
+impl F8 {
+    /// Lanes `x[0..8]`. Panics if `x` is shorter.
+    #[inline(always)]
+    pub(crate) fn load(x: &[f64]) -> Self {
+        let x = &x[..8];
+        // SAFETY: eight values are readable at `x` (sliced above); AVX-512F (module documentation).
+        F8(unsafe { _mm512_loadu_pd(x.as_ptr()) })
+    }
+
+    #[inline(always)]
+    fn compare<const P: i32>(self, o: Self) -> M8 {
+        // SAFETY: AVX-512F (module documentation).
+        M8(unsafe { _mm512_cmp_pd_mask::<P>(self.0, o.0) })
+    }
+}
+
+impl Real for F8 {
+    type Mask = M8;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        // SAFETY: AVX-512F (module documentation).
+        F8(unsafe { _mm512_set1_pd(x) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        // SAFETY: AVX-512F (module documentation).
+        F8(unsafe { _mm512_sqrt_pd(self.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        // SAFETY: AVX-512F (module documentation).
+        F8(unsafe { _mm512_abs_pd(self.0) })
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        // `f64::max`: a NaN operand gives the other one (vmaxpd gives the second operand).
+        // SAFETY: AVX-512F (module documentation).
+        let r = unsafe { _mm512_max_pd(self.0, o.0) };
+        Self::select(o.compare::<_CMP_UNORD_Q>(o), self, F8(r))
+    }
+    #[inline(always)]
+    fn min_of(self, o: Self) -> Self {
+        // SAFETY: AVX-512F (module documentation).
+        let r = unsafe { _mm512_min_pd(self.0, o.0) };
+        Self::select(o.compare::<_CMP_UNORD_Q>(o), self, F8(r))
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> M8 {
+        self.compare::<_CMP_LT_OQ>(o)
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> M8 {
+        self.compare::<_CMP_LE_OQ>(o)
+    }
+    #[inline(always)]
+    fn ne(self, o: Self) -> M8 {
+        // Unordered: true for NaN, as `!=`.
+        self.compare::<_CMP_NEQ_UQ>(o)
+    }
+    #[inline(always)]
+    fn finite(self) -> M8 {
+        self.abs().lt(Self::splat(f64::INFINITY))
+    }
+    #[inline(always)]
+    fn select(m: M8, yes: Self, no: Self) -> Self {
+        // SAFETY: AVX-512F (module documentation).
+        F8(unsafe { _mm512_mask_blend_pd(m.0, no.0, yes.0) })
+    }
+    #[inline(always)]
+    fn all(m: M8) -> bool {
+        m.0 == u8::MAX
+    }
+}
+
+/// Six complex components of eight points, `z[2c] + i z[2c + 1]` for component `c`, as the points' vectors
+/// one after the other (point `p` at `12 p .. 12 p + 12`, `[re, im]` interleaved): a transposition of
+/// 128-bit blocks in registers (unpack, then two rounds of `vshuff64x2`), where the compiler, given the
+/// same as index arithmetic, gathers and scatters.
+#[inline(always)]
+pub(crate) fn point_major(z: &[F8; 12]) -> [f64; 96] {
+    // SAFETY: AVX-512F (module documentation); every store writes 8 values at `8 k`, k < 12, of `out`.
+    unsafe {
+        // Block k of even[c] is component c of point 2k, of odd[c] that of point 2k + 1.
+        let even: [__m512d; 6] =
+            std::array::from_fn(|c| _mm512_unpacklo_pd(z[2 * c].0, z[2 * c + 1].0));
+        let odd: [__m512d; 6] =
+            std::array::from_fn(|c| _mm512_unpackhi_pd(z[2 * c].0, z[2 * c + 1].0));
+        // Output register 3k + g holds, for the point pair k, the four blocks of source group g.
+        let groups = [
+            [even[0], even[1], even[2], even[3]],
+            [even[4], even[5], odd[0], odd[1]],
+            [odd[2], odd[3], odd[4], odd[5]],
+        ];
+        let mut out = [0.0; 96];
+        for (g, [x, y, z, w]) in groups.into_iter().enumerate() {
+            let low = [
+                _mm512_shuffle_f64x2::<0x44>(x, y),
+                _mm512_shuffle_f64x2::<0x44>(z, w),
+            ];
+            let high = [
+                _mm512_shuffle_f64x2::<0xEE>(x, y),
+                _mm512_shuffle_f64x2::<0xEE>(z, w),
+            ];
+            let pairs = [
+                _mm512_shuffle_f64x2::<0x88>(low[0], low[1]),
+                _mm512_shuffle_f64x2::<0xDD>(low[0], low[1]),
+                _mm512_shuffle_f64x2::<0x88>(high[0], high[1]),
+                _mm512_shuffle_f64x2::<0xDD>(high[0], high[1]),
+            ];
+            for (k, v) in pairs.into_iter().enumerate() {
+                _mm512_storeu_pd(out.as_mut_ptr().add(8 * (3 * k + g)), v);
+            }
+        }
+        out
+    }
+}
