@@ -513,22 +513,26 @@ where
 }
 
 /// Run `$inline(args)` compiled for the best instruction set the processor has: AVX-512F (8 lanes per
-/// instruction), AVX2 (4) or the baseline x86-64 target (SSE2, 2), chosen at run time. The kernels use only
-/// IEEE add, mul, div and sqrt and bitwise selects (no fused multiply-add), so every variant gives the same
-/// results bit for bit.
+/// instruction), AVX2 (4) or the baseline x86-64 target (SSE2, 2), chosen at run time; with
+/// `avx512: $i512`, that one on AVX-512F processors (a form over [`crate::exact::avx512`]'s explicit
+/// registers, which exist only there). The kernels use only IEEE add, mul, div and sqrt and bitwise
+/// selects (no fused multiply-add), so every variant gives the same results bit for bit.
 macro_rules! simd_dispatch {
-    ($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) => $inline:ident) => {
+    ($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) => $inline:expr) => {
+        simd_dispatch! { $(#[$doc])* fn $name($($arg: $ty),*) => avx512: $inline, other: $inline }
+    };
+    ($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) => avx512: $i512:expr, other: $inline:expr) => {
         $(#[$doc])*
         fn $name($($arg: $ty),*) {
             #[cfg(target_arch = "x86_64")]
             {
                 #[target_feature(enable = "avx512f")]
                 fn avx512($($arg: $ty),*) {
-                    $inline($($arg),*)
+                    ($i512)($($arg),*)
                 }
                 #[target_feature(enable = "avx2")]
                 fn avx2($($arg: $ty),*) {
-                    $inline($($arg),*)
+                    ($inline)($($arg),*)
                 }
                 if std::arch::is_x86_feature_detected!("avx512f") {
                     // SAFETY: the processor supports AVX-512F, checked just above.
@@ -539,64 +543,27 @@ macro_rules! simd_dispatch {
                     return unsafe { avx2($($arg),*) };
                 }
             }
-            $inline($($arg),*)
+            ($inline)($($arg),*)
         }
     };
 }
 
 simd_dispatch! {
     /// Pass 1 of [`exact_chunk`]: the roots, branch-free, [`LANES`] airplanes at a time, the remainder one by
-    /// one; the kernel's [`Fallback`] code per point in `state`.
+    /// one; the kernel's [`Fallback`] code per point in `state`. (The compiler vectorizes the kernel's
+    /// arithmetic well here: sixteen lanes in explicit AVX-512 registers, two
+    /// [`crate::exact::avx512::F8`] per value, ran no faster, and eight lanes, one register, 15% slower.)
     fn kernel_pass(cols: &DerivativeColumns, ph: &mut ModeOutput, sp: Option<&mut ModeOutput>, state: &mut [u8])
         => kernel_pass_inline
 }
 
-/// Pass 3 of [`exact_chunk`]: the closed-form eigenvectors of the roots in `re`, `im`; the points whose
-/// formula cancels are pushed to `redo`. Eight lanes in explicit AVX-512 registers where the processor has
-/// them ([`crate::exact::avx512::F8`]), otherwise [`VECTOR_LANES`] compiled for AVX2 or the baseline (the
-/// same values bit for bit: see [`simd_dispatch`]).
-fn vector_pass(
-    cols: &DerivativeColumns,
-    re: &[f64],
-    im: &[f64],
-    out: &mut [Complex64],
-    redo: &mut Vec<usize>,
-    how: VectorWrite,
-) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        #[target_feature(enable = "avx512f")]
-        fn avx512(
-            cols: &DerivativeColumns,
-            re: &[f64],
-            im: &[f64],
-            out: &mut [Complex64],
-            redo: &mut Vec<usize>,
-            how: VectorWrite,
-        ) {
-            vectors::<crate::exact::avx512::F8>(cols, re, im, out, redo, how)
-        }
-        #[target_feature(enable = "avx2")]
-        fn avx2(
-            cols: &DerivativeColumns,
-            re: &[f64],
-            im: &[f64],
-            out: &mut [Complex64],
-            redo: &mut Vec<usize>,
-            how: VectorWrite,
-        ) {
-            vectors::<Lanes<VECTOR_LANES>>(cols, re, im, out, redo, how)
-        }
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the processor supports AVX-512F, checked just above (F8 exists only in there).
-            return unsafe { avx512(cols, re, im, out, redo, how) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor supports AVX2, checked just above.
-            return unsafe { avx2(cols, re, im, out, redo, how) };
-        }
-    }
-    vectors::<Lanes<VECTOR_LANES>>(cols, re, im, out, redo, how)
+simd_dispatch! {
+    /// Pass 3 of [`exact_chunk`]: the closed-form eigenvectors of the roots in `re`, `im`; the points whose
+    /// formula cancels are pushed to `redo`. Eight lanes in explicit AVX-512 registers where the processor
+    /// has them ([`crate::exact::avx512::F8`]: the compiler, given [`Lanes`], computes the normalization's
+    /// square roots and divisions lane by lane), otherwise [`VECTOR_LANES`].
+    fn vector_pass(cols: &DerivativeColumns, re: &[f64], im: &[f64], out: &mut [Complex64], redo: &mut Vec<usize>, how: VectorWrite)
+        => avx512: vectors::<crate::exact::avx512::F8>, other: vectors::<Lanes<VECTOR_LANES>>
 }
 
 /// A lane group of the vector pass: how it loads, how its vectors become point-major values, how it
