@@ -162,6 +162,18 @@ impl<'a> LineStream<'a> {
 mod tests {
     use super::*;
 
+    /// `backing[offset..offset + total]` holds 0, 1, 2, ... in order and every other element is still -1.
+    fn check_written(backing: &[f64], offset: usize, total: usize, case: &str) {
+        for (i, &x) in backing.iter().enumerate() {
+            let expected = if (offset..offset + total).contains(&i) {
+                (i - offset) as f64
+            } else {
+                -1.0
+            };
+            assert_eq!(x, expected, "{case}, at {i}");
+        }
+    }
+
     /// Blocks of whole lines' worth of values, after a push of any size, at every offset of the destination:
     /// the same values as the general push, nothing outside the range touched.
     #[test]
@@ -187,17 +199,8 @@ mod tests {
                     }
                     s.push(&values[at..]);
                     assert_eq!(s.finish(), total);
-                    for (i, &x) in backing.iter().enumerate() {
-                        let expected = if (offset..offset + total).contains(&i) {
-                            (i - offset) as f64
-                        } else {
-                            -1.0
-                        };
-                        assert_eq!(
-                            x, expected,
-                            "offset {offset}, lead {lead}, blocks {blocks}, at {i}"
-                        );
-                    }
+                    let case = format!("offset {offset}, lead {lead}, blocks {blocks}");
+                    check_written(&backing, offset, total, &case);
                 }
             }
         }
@@ -219,17 +222,8 @@ mod tests {
                         s.push(block);
                     }
                     assert_eq!(s.finish(), total);
-                    for (i, &x) in backing.iter().enumerate() {
-                        let expected = if (offset..offset + total).contains(&i) {
-                            (i - offset) as f64
-                        } else {
-                            -1.0
-                        };
-                        assert_eq!(
-                            x, expected,
-                            "offset {offset}, push {push}, total {total}, at {i}"
-                        );
-                    }
+                    let case = format!("offset {offset}, push {push}, total {total}");
+                    check_written(&backing, offset, total, &case);
                 }
             }
         }
