@@ -142,8 +142,9 @@ def main() -> None:
     for size in args.sizes:
         n = int(size)
         # numpy's eig at 10^7 points takes minutes: one run (its batches of 10^6 reuse warm memory anyway);
-        # phugoid's outputs are one fresh allocation per call, whose first touch on this virtual machine
-        # costs more than the computation: best of the repeats, with the first call printed too.
+        # phugoid's first call writes fresh memory, whose first touch on this virtual machine costs more than
+        # the computation; later calls reuse the freed outputs' buffers (phugoid.buffer_pool, up to its
+        # limit: not at 10^7): best of the repeats, with the first calls printed too.
         reps_np = max(1, args.repeats if n <= 1_000_000 else 1)
         reps = max(1, args.repeats)
         d = load_airplanes(args.airplanes, n) if args.airplanes else airplanes(n)

@@ -18,6 +18,7 @@ mod analysis;
 mod form;
 mod inputs;
 mod parallel;
+mod pool;
 mod sweep;
 
 use form::Form;
@@ -118,15 +119,11 @@ fn run_batch(
     serial: bool,
 ) -> PyResult<Batch> {
     let n = inputs.len();
-    // Zeroed allocations: the operating system maps zero pages lazily, so nothing is written twice.
-    let mut ev: Vec<Complex64> = bytemuck::zeroed_vec(n);
-    huge_pages(&mut ev);
+    // Buffers freed by earlier results ([`pool`]), or zeroed allocations: the operating system maps zero
+    // pages lazily, so nothing is written twice.
+    let mut ev = pool::take(n, huge_pages);
     let mut st = vec![0u8; n];
-    let mut vec: Option<Vec<Complex64>> = vectors.then(|| {
-        let mut v = bytemuck::zeroed_vec(6 * n);
-        huge_pages(&mut v);
-        v
-    });
+    let mut vec = vectors.then(|| pool::take(6 * n, huge_pages));
     let dest = Dest {
         ev: &mut ev,
         vectors: vec.as_deref_mut(),
@@ -452,7 +449,10 @@ fn eigenvalues<'py>(
         None,
     )?;
     let b = b.ok_or_else(|| PyValueError::new_err("internal: no results"))?;
-    Ok((output(py, b.ev, &shape)?, output(py, b.status, &shape)?))
+    Ok((
+        pool::array(py, b.ev, &shape)?,
+        output(py, b.status, &shape)?,
+    ))
 }
 
 type ExactArrays<'py> = (
@@ -503,10 +503,18 @@ fn exact_arrays<'py>(
     let mut vshape = shape.clone();
     vshape.push(6);
     Ok((
-        output(py, b.ev, &shape)?,
-        output(py, b.vectors.unwrap_or_default(), &vshape)?,
+        pool::array(py, b.ev, &shape)?,
+        pool::array(py, b.vectors.unwrap_or_default(), &vshape)?,
         output(py, b.status, &shape)?,
     ))
+}
+
+/// The output buffer pool ([`pool`]): with `limit`, set the bytes of freed outputs kept for reuse (0 frees
+/// them and turns reuse off); returns `(limit, bytes held)`.
+#[pyfunction]
+#[pyo3(signature = (limit=None))]
+fn buffer_pool(limit: Option<usize>) -> (usize, usize) {
+    pool::configure(limit)
 }
 
 /// Eq. (4) at every broadcast point of dimensional inputs: an array of shape `(..., 9)` holding
@@ -656,6 +664,7 @@ fn example<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyDict>> {
 fn _phugoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(eigenvalues, m)?)?;
     m.add_function(wrap_pyfunction!(exact_arrays, m)?)?;
+    m.add_function(wrap_pyfunction!(buffer_pool, m)?)?;
     m.add_function(wrap_pyfunction!(derivatives, m)?)?;
     m.add_function(wrap_pyfunction!(analyze, m)?)?;
     m.add_function(wrap_pyfunction!(model, m)?)?;

@@ -53,6 +53,7 @@ __all__ = [
     "GridTooLarge",
     "eigenvalues",
     "exact",
+    "buffer_pool",
     "eigenvalues_dimensional",
     "exact_dimensional",
     "derivatives",
@@ -288,6 +289,25 @@ def exact(
     if given is not None:
         return (ev, vec, st) if return_status else (ev, vec)
     return (_out(ev), vec, _out(st)) if return_status else (_out(ev), vec)
+
+
+def buffer_pool(limit: int | None = None) -> tuple[int, int]:
+    """The reuse of large output buffers: returns ``(limit, held)`` in bytes, after setting ``limit`` if given.
+
+    A large result of :func:`eigenvalues` or :func:`exact` (complex arrays of 1 MiB or more) is fresh memory,
+    which the operating system maps and zeroes page by page as it is first written: for ``exact`` at 10^6
+    points (113 MB of outputs) about a third of the call. When such an array (and every view of it) is freed,
+    its buffer is kept, up to ``limit`` bytes in all (default 256 MiB), and the next call that needs a buffer
+    of the same size writes into it instead. ``held`` is what is kept now. ``buffer_pool(0)`` frees it all and
+    turns reuse off. Results never share memory: a buffer is reused only once nothing refers to it.
+    ``out=`` (see :func:`exact`) avoids the allocation explicitly.
+    """
+    if limit is not None:
+        limit = int(limit)
+        if limit < 0:
+            raise ValueError(f"limit = {limit}: expected a number of bytes >= 0 (or None)")
+    lim, held = _phugoid.buffer_pool(limit)
+    return int(lim), int(held)
 
 
 _DIMENSIONAL_DOC = """

@@ -53,6 +53,9 @@ def exact(
     ``(..., 6)`` (v, alpha, q, xi, zeta, theta; unit 2-norm, zeta real > 0), and the status; with ``out``,
     written into (and returned as) the caller's three C-contiguous writeable arrays."""
 
+def buffer_pool(limit: int | None = None) -> tuple[int, int]:
+    """Set (with ``limit``) and read the bytes of freed large outputs kept for reuse: ``(limit, held)``."""
+
 def derivatives(inputs: dict[str, Float64Array], threads: int | None = None) -> Float64Array:
     """Eq. (4) for dimensional inputs: ``(..., 9)`` holding the eight derivatives and C_D/C_L."""
 

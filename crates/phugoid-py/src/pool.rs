@@ -1,0 +1,127 @@
+//! Recycled output buffers for the large complex arrays the batch functions return.
+//!
+//! A fresh output is fresh memory: the operating system maps and zeroes every page on its first write,
+//! which for `exact` at 10^6 points (113 MB of outputs) costs a third of the call (`clear_page` in a
+//! profile), as much as the solver's eigenvector pass. When numpy frees a returned array, its buffer comes
+//! back here instead of to the allocator, and the next call of the same size writes into it: pages already
+//! mapped. Bounded by [`limit`] (default [`DEFAULT_LIMIT`]); `buffer_pool(0)` in Python frees what is held
+//! and turns reuse off. Buffers below [`MIN_BYTES`] are not pooled (the allocator recycles those itself).
+//!
+//! A buffer is handed out only when nothing refers to it: the array's base object ([`Recycled`]) owns it
+//! and gives it back when numpy drops the last array or view of it. Every element of a reused buffer is
+//! overwritten by the call before the array is returned (the batch writes every output element).
+
+use numpy::ndarray::{ArrayViewD, IxDyn};
+use numpy::PyArrayDyn;
+use phugoid_core::Complex64;
+use pyo3::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+/// Bytes of freed buffers kept for reuse unless Python sets another limit.
+pub const DEFAULT_LIMIT: usize = 256 << 20;
+
+/// Buffers smaller than this are allocated and freed as usual.
+pub const MIN_BYTES: usize = 1 << 20;
+
+static LIMIT: AtomicUsize = AtomicUsize::new(DEFAULT_LIMIT);
+static FREE: Mutex<Vec<Vec<Complex64>>> = Mutex::new(Vec::new());
+
+fn bytes(v: &[Complex64]) -> usize {
+    std::mem::size_of_val(v)
+}
+
+/// The free buffers (a poisoned lock still holds valid buffers: only pushes and removals happen under it).
+fn free() -> std::sync::MutexGuard<'static, Vec<Vec<Complex64>>> {
+    FREE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// A buffer of `n` values: a freed one of that length if there is one, else a new zeroed one (mapped
+/// lazily by the operating system) passed to `fresh`.
+pub fn take(n: usize, fresh: impl FnOnce(&mut [Complex64])) -> Vec<Complex64> {
+    {
+        let mut held = free();
+        if let Some(k) = held.iter().position(|v| v.len() == n) {
+            return held.swap_remove(k);
+        }
+    }
+    let mut v = bytemuck::zeroed_vec(n);
+    fresh(&mut v);
+    v
+}
+
+/// Keep `v` for reuse if it is large enough and the limit allows, else free it.
+fn give(v: Vec<Complex64>) {
+    let b = bytes(&v);
+    if b < MIN_BYTES {
+        return;
+    }
+    let mut held = free();
+    let total: usize = held.iter().map(|h| bytes(h)).sum();
+    if total + b <= LIMIT.load(Ordering::Relaxed) {
+        held.push(v);
+    }
+}
+
+/// Set the limit (`Some`) and return `(limit, bytes held)`; a limit below what is held frees buffers,
+/// largest first, until it is met.
+pub fn configure(limit: Option<usize>) -> (usize, usize) {
+    let mut held = free();
+    if let Some(l) = limit {
+        LIMIT.store(l, Ordering::Relaxed);
+        held.sort_by_key(|v| v.len());
+        while held.iter().map(|h| bytes(h)).sum::<usize>() > l {
+            held.pop();
+        }
+    }
+    (
+        LIMIT.load(Ordering::Relaxed),
+        held.iter().map(|h| bytes(h)).sum(),
+    )
+}
+
+/// The base object of a pooled array: owns the buffer (as its raw parts, so that nothing in Rust refers to
+/// the memory numpy reads and writes) and gives it back to the pool when dropped.
+#[pyclass(frozen, module = "phugoid._phugoid")]
+pub struct Recycled {
+    ptr: *mut Complex64,
+    len: usize,
+    cap: usize,
+}
+
+// SAFETY: `Recycled` is the sole owner of its buffer (a `Vec<Complex64>`, which is Send and Sync); Rust never
+// reads or writes the memory through it, only rebuilds the Vec in `drop`.
+unsafe impl Send for Recycled {}
+// SAFETY: as above; no method gives access to the buffer.
+unsafe impl Sync for Recycled {}
+
+impl Drop for Recycled {
+    fn drop(&mut self) {
+        // SAFETY: the raw parts come from a Vec in `array` (ManuallyDrop, never used again), and this is
+        // the one place they are turned back into it; numpy dropped its last array or view of the buffer
+        // before dropping its base object.
+        give(unsafe { Vec::from_raw_parts(self.ptr, self.len, self.cap) });
+    }
+}
+
+/// `v` as a numpy array of `shape` (C order, `shape` multiplying to `v.len()`) whose base object returns
+/// the buffer to the pool; small buffers as an ordinary array.
+pub fn array<'py>(
+    py: Python<'py>,
+    v: Vec<Complex64>,
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyArrayDyn<Complex64>>> {
+    if bytes(&v) < MIN_BYTES || shape.iter().product::<usize>() != v.len() {
+        return crate::output(py, v, shape);
+    }
+    let mut v = std::mem::ManuallyDrop::new(v);
+    let (ptr, len, cap) = (v.as_mut_ptr(), v.len(), v.capacity());
+    // If the object cannot be created, dropping it (inside `Bound::new`) returns the buffer.
+    let owner = Bound::new(py, Recycled { ptr, len, cap })?;
+    // SAFETY: `ptr` is valid and aligned for `len` elements, which `shape` (C order) covers exactly, and
+    // stays valid while `owner` lives; numpy keeps `owner` alive as the array's base object for as long as
+    // the array or any view of it exists.
+    let view = unsafe { ArrayViewD::from_shape_ptr(IxDyn(shape), ptr as *const Complex64) };
+    // SAFETY: as above: `owner` owns the memory `view` describes and does not move or free it while alive.
+    Ok(unsafe { PyArrayDyn::borrow_from_array(&view, owner.into_any()) })
+}
