@@ -99,20 +99,31 @@ fn eigenvector_residuals_are_at_rounding_level() {
     eprintln!("worst relative residual {worst:e}");
 }
 
+/// Both modes of every airplane of `cols` by the batch (`n` of them), with or without the vectors.
+fn both_modes(
+    cols: &Columns,
+    n: usize,
+    vectors: bool,
+    options: &BatchOptions,
+) -> (Outputs, Outputs, batch::BatchStats) {
+    let (mut ph, mut sp) = (Outputs::new(n), Outputs::new(n));
+    let stats = batch::exact_modes(
+        &cols.view(),
+        ph.output(vectors),
+        Some(sp.output(vectors)),
+        options,
+    )
+    .unwrap();
+    (ph, sp, stats)
+}
+
 #[test]
 fn batch_matches_the_single_solve_for_any_threads_and_chunks() {
     let ds = phugoid_suite::derivatives(14, 5_003);
     let cols = Columns::new(&ds);
     let n = ds.len();
     let run = |options: BatchOptions| {
-        let (mut ph, mut sp) = (Outputs::new(n), Outputs::new(n));
-        let stats = batch::exact_modes(
-            &cols.view(),
-            ph.output(true),
-            Some(sp.output(true)),
-            &options,
-        )
-        .unwrap();
+        let (ph, sp, stats) = both_modes(&cols, n, true, &options);
         (ph.re, ph.im, ph.status, ph.vector, sp.re, sp.im, stats)
     };
     let reference = run(BatchOptions::single_thread());
@@ -171,14 +182,7 @@ fn real_pair_vectors_are_nan_when_asked() {
     let cols = Columns::new(&ds);
     let n = ds.len();
     let run = |options: BatchOptions| {
-        let (mut ph, mut sp) = (Outputs::new(n), Outputs::new(n));
-        batch::exact_modes(
-            &cols.view(),
-            ph.output(true),
-            Some(sp.output(true)),
-            &options,
-        )
-        .unwrap();
+        let (ph, sp, _) = both_modes(&cols, n, true, &options);
         (ph, sp)
     };
     let (ph, sp) = run(BatchOptions::single_thread());
@@ -217,15 +221,7 @@ fn oscillatory_roots_are_the_upper_roots_and_nan_elsewhere() {
     let ds = phugoid_suite::derivatives(17, 1_003);
     let cols = Columns::new(&ds);
     let n = ds.len();
-    let mut ph = Outputs::new(n);
-    let mut sp = Outputs::new(n);
-    batch::exact_modes(
-        &cols.view(),
-        ph.output(false),
-        Some(sp.output(false)),
-        &BatchOptions::single_thread(),
-    )
-    .unwrap();
+    let (ph, sp, _) = both_modes(&cols, n, false, &BatchOptions::single_thread());
     let mut seen = [0usize; 5];
     for mode in [&ph, &sp] {
         let mut backing = vec![Complex64::new(-1.0, -1.0); n + 8];

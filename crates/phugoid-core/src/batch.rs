@@ -34,7 +34,7 @@ use crate::error::InputError;
 use crate::exact::structured::{KernelRoots, Lanes, Real, Stage};
 use crate::exact::{self, structured, Fallback};
 use crate::mode::{ModeSolution, Roots};
-use crate::streaming::LineStream;
+use crate::streaming::BlockWriter;
 use crate::system::Eigenvector;
 use crate::{Derivatives, Model};
 use num_complex::Complex64;
@@ -572,13 +572,13 @@ trait VectorGroup: Real {
     /// Points per group.
     const POINTS: usize;
     /// The group's vectors, point after point (`12 * POINTS` values).
-    type Block: AsRef<[f64]>;
+    type Block;
     /// Lanes `x[0..POINTS]`.
     fn load(x: &[f64]) -> Self;
     /// Components `z[2c] + i z[2c + 1]` of every lane, point-major.
     fn point_major(z: &[Self; 12]) -> Self::Block;
-    /// The block through a [`LineStream`].
-    fn stream(s: &mut LineStream, block: &Self::Block);
+    /// Append the block to `out`.
+    fn push(out: &mut BlockWriter, block: &Self::Block);
     /// Lane `l` of a mask.
     fn lane(m: Self::Mask, l: usize) -> bool;
 }
@@ -601,8 +601,8 @@ impl VectorGroup for Lanes<VECTOR_LANES> {
         points
     }
     #[inline(always)]
-    fn stream(s: &mut LineStream, block: &Self::Block) {
-        s.push_block(block);
+    fn push(out: &mut BlockWriter, block: &Self::Block) {
+        out.push_block(block);
     }
     #[inline(always)]
     fn lane(m: Self::Mask, l: usize) -> bool {
@@ -623,8 +623,8 @@ impl VectorGroup for crate::exact::avx512::F8 {
         crate::exact::avx512::point_major(z)
     }
     #[inline(always)]
-    fn stream(s: &mut LineStream, block: &Self::Block) {
-        s.push_block(block);
+    fn push(out: &mut BlockWriter, block: &Self::Block) {
+        out.push_block(block);
     }
     #[inline(always)]
     fn lane(m: Self::Mask, l: usize) -> bool {
@@ -794,7 +794,7 @@ fn kernel_pass_inline(
 /// How a chunk writes its eigenvectors (from [`BatchOptions`]).
 #[derive(Debug, Clone, Copy)]
 struct VectorWrite {
-    /// Through a [`LineStream`] ([`VectorStores::Streaming`]).
+    /// Streamed through a [`BlockWriter`] ([`VectorStores::Streaming`]).
     stream: bool,
     /// [`BatchOptions::vectors_of_real_pairs`].
     real_pairs: bool,
@@ -952,7 +952,7 @@ fn exact_chunk(
 
 /// Closed-form normalized eigenvectors for the roots `re + i im` of a chunk, straight-line over lane groups
 /// `G` and stored as they are (the arithmetic of [`structured::eigenvector`], bit for bit), with ordinary
-/// stores or through a [`LineStream`], and NaN for a real root unless `how.real_pairs`; the few points
+/// stores or streamed ([`BlockWriter`]), and NaN for a real root unless `how.real_pairs`; the few points
 /// where Δζ is (nearly) zero or the formula cancels are then done one by one by
 /// [`structured::normalized`], and those where it cancels are pushed to `redo`.
 #[inline(always)]
@@ -967,9 +967,7 @@ fn vectors<G: VectorGroup>(
     let n = re.len();
     let full = n - n % G::POINTS;
     let flat: &mut [f64] = bytemuck::cast_slice_mut(out);
-    let stream = how.stream;
-    let (cached, streamed) = flat[..12 * full].split_at_mut(if stream { 0 } else { 12 * full });
-    let mut streamed = LineStream::new(streamed);
+    let mut written = BlockWriter::new(&mut flat[..12 * full], how.stream);
     let c = cols.columns();
     let mut exceptions = Vec::new();
     for i0 in (0..full).step_by(G::POINTS) {
@@ -986,12 +984,7 @@ fn vectors<G: VectorGroup>(
                 *c = G::select(oscillatory, *c, nan);
             }
         }
-        let block = G::point_major(&z);
-        if stream {
-            G::stream(&mut streamed, &block);
-        } else {
-            cached[12 * i0..12 * (i0 + G::POINTS)].copy_from_slice(block.as_ref());
-        }
+        G::push(&mut written, &G::point_major(&z));
         let ok = structured::anchored(norm2, zeta2) & sound & norm2.finite();
         // (A real root whose vector is NaN anyway needs no second look.)
         let ok = if how.real_pairs {
@@ -1003,7 +996,7 @@ fn vectors<G: VectorGroup>(
             exceptions.extend((0..G::POINTS).filter(|&l| !G::lane(ok, l)).map(|l| i0 + l));
         }
     }
-    streamed.finish();
+    written.finish();
     exceptions.extend(full..n);
     for i in exceptions {
         if !how.real_pairs && im[i] == 0.0 {
@@ -1060,8 +1053,7 @@ fn complex_roots_inline(re: &[f64], im: &[f64], status: &[u8], flat: &mut [f64],
     const BLOCK: usize = 8;
     let n = re.len();
     let full = n - n % BLOCK;
-    let (cached, streamed) = flat[..2 * full].split_at_mut(if stream { 0 } else { 2 * full });
-    let mut streamed = LineStream::new(streamed);
+    let mut written = BlockWriter::new(&mut flat[..2 * full], stream);
     for i0 in (0..full).step_by(BLOCK) {
         let nan = f64::NAN.to_bits();
         let mut line = [0.0; 2 * BLOCK];
@@ -1070,13 +1062,9 @@ fn complex_roots_inline(re: &[f64], im: &[f64], status: &[u8], flat: &mut [f64],
             line[2 * l] = f64::from_bits((re[i0 + l].to_bits() & keep) | (nan & !keep));
             line[2 * l + 1] = f64::from_bits((im[i0 + l].to_bits() & keep) | (nan & !keep));
         }
-        if stream {
-            streamed.push_block(&line);
-        } else {
-            cached[2 * i0..2 * (i0 + BLOCK)].copy_from_slice(&line);
-        }
+        written.push_block(&line);
     }
-    streamed.finish();
+    written.finish();
     for i in full..n {
         flat[2 * i..2 * i + 2].copy_from_slice(&if status[i] == status::OSCILLATORY {
             [re[i], im[i]]

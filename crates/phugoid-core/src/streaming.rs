@@ -158,6 +158,47 @@ impl<'a> LineStream<'a> {
     }
 }
 
+/// A pass's output written front to back, block after block: with ordinary stores (the values end in
+/// cache, for a consumer that reads them at once) or through a [`LineStream`]. One place for the choice,
+/// so that a pass does not split its output and branch at every block itself.
+pub(crate) enum BlockWriter<'a> {
+    /// Ordinary stores at `pos`.
+    Cached { dst: &'a mut [f64], pos: usize },
+    /// Whole lines with non-temporal stores.
+    Streamed(LineStream<'a>),
+}
+
+impl<'a> BlockWriter<'a> {
+    /// A writer over `dst`, streaming if `stream`.
+    pub(crate) fn new(dst: &'a mut [f64], stream: bool) -> Self {
+        if stream {
+            BlockWriter::Streamed(LineStream::new(dst))
+        } else {
+            BlockWriter::Cached { dst, pos: 0 }
+        }
+    }
+
+    /// Append a block of whole lines' worth of values ([`LineStream::push_block`]). Panics past the end of
+    /// the output.
+    #[inline(always)]
+    pub(crate) fn push_block<const N: usize>(&mut self, values: &[f64; N]) {
+        match self {
+            BlockWriter::Cached { dst, pos } => {
+                dst[*pos..*pos + N].copy_from_slice(values);
+                *pos += N;
+            }
+            BlockWriter::Streamed(s) => s.push_block(values),
+        }
+    }
+
+    /// Write what is pending and fence the non-temporal stores ([`LineStream::finish`]).
+    pub(crate) fn finish(self) {
+        if let BlockWriter::Streamed(s) = self {
+            s.finish();
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

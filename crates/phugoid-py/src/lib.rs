@@ -223,7 +223,7 @@ fn run_batch_into(
                 .transpose()
         };
         let invalid = st.iter().position(|&s| s == status::INVALID_INPUT);
-        let bad_ratio = cd_over_cl.and_then(|r| r[start..end].iter().position(|x| !x.is_finite()));
+        let bad_ratio = cd_over_cl.and_then(|_| (start..end).position(|i| ratio_at(i).is_err()));
         let bad_scale = scales.and_then(|_| (start..end).position(|i| scales_at(i).is_err()));
         if let Some(j) = [invalid, bad_ratio, bad_scale].into_iter().flatten().min() {
             let i = start + j;
