@@ -30,6 +30,7 @@ pub mod batch;
 pub mod case;
 #[cfg(feature = "files")]
 pub mod case_file;
+mod coded;
 pub mod damping;
 pub mod derivatives;
 pub mod error;

@@ -3,67 +3,37 @@
 
 use crate::error::Error;
 use crate::mode::Roots;
-use std::fmt;
 use std::str::FromStr;
 
-/// The status of one mode (or one method) at one point. The code (`status as u8`) is what the batch writes
-/// per point and Python reads; the [`Status::name`] is what CSV and JSON outputs print.
-///
-/// | code | name | the mode's values |
-/// |---|---|---|
-/// | 0 | `oscillatory` | a complex pair: its upper root, its eigenvector |
-/// | 1 | `real` | two real roots: the larger, `im = 0` |
-/// | 2 | `not_applicable` | NaN: the approximation does not apply |
-/// | 3 | `invalid_input` | NaN: an input is out of its domain (a derivative not finite, `rg <= 0`, ...) |
-/// | 4 | `solver_failed` | NaN: the eigen-solver did not converge |
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-#[repr(u8)]
-pub enum Status {
-    /// An oscillatory pair: `re + i im` with `im > 0` and its conjugate.
-    Oscillatory = 0,
-    /// Two real roots (the pair is not oscillatory): `re` is the larger, `im = 0`.
-    Real = 1,
-    /// The approximation does not apply to this point.
-    NotApplicable = 2,
-    /// An input is out of its domain at this point.
-    InvalidInput = 3,
-    /// The eigen-solver did not converge.
-    SolverFailed = 4,
+crate::coded::coded_enum! {
+    /// The status of one mode (or one method) at one point. The code (`status as u8`) is what the batch writes
+    /// per point and Python reads; the [`Status::name`] is what CSV and JSON outputs print.
+    ///
+    /// | code | name | the mode's values |
+    /// |---|---|---|
+    /// | 0 | `oscillatory` | a complex pair: its upper root, its eigenvector |
+    /// | 1 | `real` | two real roots: the larger, `im = 0` |
+    /// | 2 | `not_applicable` | NaN: the approximation does not apply |
+    /// | 3 | `invalid_input` | NaN: an input is out of its domain (a derivative not finite, `rg <= 0`, ...) |
+    /// | 4 | `solver_failed` | NaN: the eigen-solver did not converge |
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+    #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+    #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+    pub enum Status {
+        /// An oscillatory pair: `re + i im` with `im > 0` and its conjugate.
+        Oscillatory = 0 => "oscillatory",
+        /// Two real roots (the pair is not oscillatory): `re` is the larger, `im = 0`.
+        Real = 1 => "real",
+        /// The approximation does not apply to this point.
+        NotApplicable = 2 => "not_applicable",
+        /// An input is out of its domain at this point.
+        InvalidInput = 3 => "invalid_input",
+        /// The eigen-solver did not converge.
+        SolverFailed = 4 => "solver_failed",
+    }
 }
 
 impl Status {
-    /// Every status, in code order (code = index).
-    pub const ALL: [Status; 5] = [
-        Status::Oscillatory,
-        Status::Real,
-        Status::NotApplicable,
-        Status::InvalidInput,
-        Status::SolverFailed,
-    ];
-
-    /// The code, `self as u8`.
-    pub const fn code(self) -> u8 {
-        self as u8
-    }
-
-    /// The status of a code; `None` for a code above 4.
-    pub fn from_code(code: u8) -> Option<Self> {
-        Self::ALL.get(usize::from(code)).copied()
-    }
-
-    /// The name printed in CSV and JSON outputs (snake case).
-    pub const fn name(self) -> &'static str {
-        match self {
-            Status::Oscillatory => "oscillatory",
-            Status::Real => "real",
-            Status::NotApplicable => "not_applicable",
-            Status::InvalidInput => "invalid_input",
-            Status::SolverFailed => "solver_failed",
-        }
-    }
-
     /// [`Status::Oscillatory`] or [`Status::Real`], as the pair is.
     pub fn of_roots(roots: &Roots) -> Self {
         match roots {
@@ -79,12 +49,6 @@ impl Status {
             Error::NoConvergence { .. } => Status::SolverFailed,
             Error::NotCovered { .. } => Status::InvalidInput,
         }
-    }
-}
-
-impl fmt::Display for Status {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
     }
 }
 
