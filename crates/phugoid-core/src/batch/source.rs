@@ -79,7 +79,18 @@ impl Source for DerivativeColumns<'_> {
     #[inline(always)]
     fn input<T: Real, F: Fetch<T>>(&self, f: &F) -> [T; 8] {
         let c = self.columns();
-        std::array::from_fn(|j| f.fetch(c[j]))
+        // Written out, not `array::from_fn`: from_fn builds the lanes in a temporary and copies them
+        // (a call to memcpy per lane group), where the literal is built in place.
+        [
+            f.fetch(c[0]),
+            f.fetch(c[1]),
+            f.fetch(c[2]),
+            f.fetch(c[3]),
+            f.fetch(c[4]),
+            f.fetch(c[5]),
+            f.fetch(c[6]),
+            f.fetch(c[7]),
+        ]
     }
     fn point(&self, i: usize) -> Derivatives {
         self.get(i)
