@@ -89,7 +89,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cols = DerivativeColumns::new(std::array::from_fn(|j| columns[j].as_slice()))?;
     let n = cols.len();
     let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
-    let (mut re2, mut im2, mut st2) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
     let mut grad = vec![Complex64::new(0.0, 0.0); GRADIENT_LEN * n];
     batch::exact_sensitivities(
         &cols,
@@ -102,15 +101,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             },
             gradient: Some(&mut grad),
         },
-        SensitivityOutput {
-            mode: ModeOutput {
-                re: &mut re2,
-                im: &mut im2,
-                status: &mut st2,
-                vector: None,
-            },
-            gradient: None,
-        },
+        None,
         &BatchOptions::default(),
     )?;
     let k = gradient_names()

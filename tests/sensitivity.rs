@@ -513,7 +513,7 @@ fn the_batch_is_the_scalar_sensitivities_point_by_point() {
             },
             gradient: Some(&mut a.3),
         },
-        SensitivityOutput {
+        Some(SensitivityOutput {
             mode: ModeOutput {
                 re: &mut b.0,
                 im: &mut b.1,
@@ -521,7 +521,7 @@ fn the_batch_is_the_scalar_sensitivities_point_by_point() {
                 vector: None,
             },
             gradient: Some(&mut b.3),
-        },
+        }),
         &BatchOptions {
             chunk_size: 16,
             ..BatchOptions::default()

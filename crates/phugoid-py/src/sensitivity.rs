@@ -53,45 +53,53 @@ pub(crate) fn sensitivities<'py>(
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
         let n = inputs.len();
         let mut gradient = pool::take(GRADIENT_LEN * n, huge_pages::advise);
-        let mut roots = [(); 2].map(|_| (vec![0.0; n], vec![0.0; n], vec![0u8; n]));
-        let [(pr, pi, ps), (sr, si, ss)] = &mut roots;
-        let (pg, sg) = if phugoid {
-            (Some(&mut gradient[..]), None)
+        // The phugoid's roots are always solved for (the short period's are found with them); the short
+        // period's only when its gradient is asked for.
+        let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
+        let (mut sre, mut sim, mut sst) = if phugoid {
+            (Vec::new(), Vec::new(), Vec::new())
         } else {
-            (None, Some(&mut gradient[..]))
+            (vec![0.0; n], vec![0.0; n], vec![0u8; n])
         };
         let options = BatchOptions {
             threads: serial.then_some(1),
             chunk_size: parallel::CHUNK,
             ..BatchOptions::default()
         };
+        let (pg, sp) = if phugoid {
+            (Some(&mut gradient[..]), None)
+        } else {
+            (
+                None,
+                Some(SensitivityOutput {
+                    mode: ModeOutput {
+                        re: &mut sre,
+                        im: &mut sim,
+                        status: &mut sst,
+                        vector: None,
+                    },
+                    gradient: Some(&mut gradient[..]),
+                }),
+            )
+        };
         parallel::install(&pool, || {
             batch::exact_sensitivities(
                 &cols,
                 SensitivityOutput {
                     mode: ModeOutput {
-                        re: pr,
-                        im: pi,
-                        status: ps,
+                        re: &mut re,
+                        im: &mut im,
+                        status: &mut st,
                         vector: None,
                     },
                     gradient: pg,
                 },
-                SensitivityOutput {
-                    mode: ModeOutput {
-                        re: sr,
-                        im: si,
-                        status: ss,
-                        vector: None,
-                    },
-                    gradient: sg,
-                },
+                sp,
                 &options,
             )
         })
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        let [(_, _, ps), (_, _, ss)] = roots;
-        let status = if phugoid { ps } else { ss };
+        let status = if phugoid { st } else { sst };
         if let Some(i) = status
             .iter()
             .position(|&s| s == Status::InvalidInput.code())

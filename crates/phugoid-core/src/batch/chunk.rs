@@ -63,7 +63,7 @@ pub(super) fn exact_chunk(
 
 /// [`exact_chunk`] over the inputs `cols`.
 #[allow(clippy::needless_range_loop)]
-fn exact_chunk_of<S: Source>(
+pub(super) fn exact_chunk_of<S: Source>(
     cols: &S,
     ph: &mut ModeOutput,
     mut sp: Option<&mut ModeOutput>,

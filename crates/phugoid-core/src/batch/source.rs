@@ -6,6 +6,7 @@ use crate::exact::point::Point;
 use crate::exact::structured::{Extras, FullInput, KernelInput, VectorInput};
 use crate::longitudinal::derivatives::{plus, sin_cos};
 use crate::longitudinal::FullDerivatives;
+use crate::sensitivity::eigen::GradientInput;
 use crate::simd::{Lanes, Real, VectorGroup};
 use crate::Derivatives;
 
@@ -57,7 +58,7 @@ impl Fetch<f64> for One {
 /// A chunk's inputs as the passes read them.
 pub(super) trait Source: Sync {
     /// A point, or lanes of points, as the structured solver takes it.
-    type In<T: Real>: KernelInput<T> + VectorInput<T>;
+    type In<T: Real>: KernelInput<T> + VectorInput<T> + GradientInput<T>;
     /// A point as the later tiers take it.
     type Point: Point;
     /// Number of points.
