@@ -1,5 +1,6 @@
-//! The sensitivities Phillips' closed forms predict (`phillips`, Eq. 34; `phillips_level`, Eq. 38): against
-//! complex-step differentiation of the two closed forms written out here (exact to rounding, no step
+//! The sensitivities Phillips' closed forms predict (`phillips`, Eq. 34; `phillips_level`, Eq. 38;
+//! `phillips_full`, Eq. 34 with Eqs. 35'-37'): against complex-step differentiation of the closed forms
+//! written out here (exact to rounding, no step
 //! error), on the paper's and generated derivative sets; through a dimensional case's chain rule against
 //! central differences of the approximation evaluated on the perturbed case; in the JSON layout beside the
 //! exact ones.
@@ -50,6 +51,34 @@ fn complex_step(f: ClosedForm, r: [f64; 8], cd_over_cl: f64, k: usize) -> Comple
     }
     let (re, im) = f(z, c);
     Complex64::new(re.im / h, im.im / h)
+}
+
+/// `phillips_full` (`docs/phillips-full.md`): Eq. (34) with the full model's ratios, upper root, from
+/// the sixteen derivatives as a case gives them (R_x, R_z, R_M without their speed parts, which are added
+/// here; the climb angle in radians). With `m = 1 - R_z,alphadot`, `z = 1 + R_z,q`, `(S, C)` the climb's
+/// sine and cosine, `D_f = z R_M,alpha - R_z,alpha R_M,q`, `s_f = R_z,alpha + m R_M,q + z R_M,alphadot`,
+/// `k = C - (R_x/R_z) S`:
+/// `R_s = [k R_M,alpha - R_M,u (C R_z,alpha - S R_x,alpha)/R_z] / D_f`,
+/// `R_d = [R_x,alpha R_M,q + R_M,alpha (R_g S/R_z - R_x,q) + R_M,u (R_x,q R_z,alpha - z R_x,alpha)/R_z] / D_f`,
+/// `R_p = R_g [R_s s_f - k R_M,alphadot - m C R_M,u/R_z] / D_f`.
+fn phillips_full(r: [Complex64; 16]) -> (Complex64, Complex64) {
+    let [rx0, rz0, _rm0, rg, rx_a, rz_a, rm_a, rm_q, rx_u, rz_u, rm_u, rx_q, rz_q, rz_ad, rm_ad, gamma] =
+        r;
+    let (rx, rz) = (rx0 + rx_u, rz0 + rz_u);
+    let (s, c) = (gamma.sin(), gamma.cos());
+    let m = 1.0 - rz_ad;
+    let z = 1.0 + rz_q;
+    let den = z * rm_a - rz_a * rm_q;
+    let sf = rz_a + m * rm_q + z * rm_ad;
+    let k = c - rx / rz * s;
+    let rs = (k * rm_a - rm_u * (c * rz_a - s * rx_a) / rz) / den;
+    let rd =
+        (rx_a * rm_q + rm_a * (rg * s / rz - rx_q) + rm_u * (rx_q * rz_a - z * rx_a) / rz) / den;
+    let rp = rg * (rs * sf - k * rm_ad - m * c * rm_u / rz) / den;
+    let re = rz / 2.0 * (rx / rz + rd - rp);
+    let inner = -(rg * 4.0 / rz) * rs - (rx / rz + rd) * (rx / rz + rd);
+    assert!(rz.re < 0.0);
+    (re, -rz / 2.0 * inner.sqrt())
 }
 
 struct Lcg(u64);
@@ -181,4 +210,63 @@ fn the_chain_rule_matches_central_differences_of_the_approximation() {
         };
         assert_eq!(d.eigenvalue, Complex64::new(0.0, 0.0));
     }
+}
+
+/// `phillips_full` on generated full-model airplanes (climbs and descents, every new term non-zero, and
+/// one set with the new terms zero where the derivative along each must still be the full form's) along
+/// each of the sixteen derivatives, against the complex step of the closed form above.
+#[test]
+fn phillips_full_sensitivities_match_the_complex_step() {
+    use phugoid_core::sensitivity::gradient_names;
+    let mut rng = Lcg(11);
+    let mut checked = 0;
+    for i in 0..8 {
+        let mut m = Model::paper();
+        let mut a = m.derivatives.to_array();
+        for x in &mut a {
+            *x *= 1.0 + 0.6 * (rng.next() - 0.5);
+        }
+        a[2] = 2e-5 * (rng.next() - 0.5);
+        m.derivatives = Derivatives::from_array(a);
+        if i > 0 {
+            m.extras = [
+                -2e-4 * (0.5 + rng.next()),
+                -3e-4 * (0.5 + rng.next()),
+                1e-5 * (rng.next() - 0.5),
+                -1e-4 * (0.5 + rng.next()),
+                -4e-3 * (0.5 + rng.next()),
+                -2e-3 * (0.5 + rng.next()),
+                -3e-3 * (0.5 + rng.next()),
+                (30.0 * rng.next() - 15.0_f64).to_radians(),
+            ];
+        }
+        let mut x = [0.0; 16];
+        x[..8].copy_from_slice(&a);
+        x[8..].copy_from_slice(&m.extras);
+        let s = sensitivities(&CaseSpec::Derivatives(m)).unwrap();
+        let predicted = s.approximation(Method::PhillipsFull).expect("applies");
+        for (k, key) in gradient_names().into_iter().enumerate() {
+            let Some(Sensitivity::Bounded(d)) = predicted.get(key) else {
+                panic!("set {i} {key}: no bounded sensitivity")
+            };
+            let h = 1e-30;
+            let mut z = x.map(|v| Complex64::new(v, 0.0));
+            z[k].im = h;
+            let (re, im) = phillips_full(z);
+            let want = Complex64::new(re.im / h, im.im / h);
+            assert!(
+                (d.eigenvalue - want).norm() <= 1e-11 * want.norm() + 1e-15,
+                "set {i} {key}: dual {} complex step {want}",
+                d.eigenvalue
+            );
+            checked += 1;
+        }
+        // The roots are the method's own.
+        let (re, im) = phillips_full(x.map(|v| Complex64::new(v, 0.0)));
+        let Roots::Oscillatory(l) = estimate_roots(Method::PhillipsFull, &m).unwrap() else {
+            panic!("oscillatory")
+        };
+        assert!((l.0 - Complex64::new(re.re, im.re)).norm() <= 1e-13 * l.0.norm());
+    }
+    assert_eq!(checked, 8 * 16);
 }

@@ -175,12 +175,13 @@ def test_broadcasts_and_marks_double_roots_and_bad_input() -> None:
 def test_analysis_sensitivities_of_a_dimensional_derivative_table_with_the_approximations() -> None:
     """The F-4C's ``[dimensional_derivatives]`` table (the full model): every key of the table, the exact
     d lambda / d x_q (1/s per m/s) against central differences of the exact phugoid with ``x_q`` overridden,
-    and what ``phillips`` (Eq. 34) predicts beside it."""
+    and what ``phillips`` (Eq. 34) and ``phillips_full`` predict beside it."""
     base = phugoid.Case.aircraft("f-4c-approach")
     s = base.analyze().sensitivities
     assert set(s) == {"phugoid", "short_period", "approximations"}
     assert set(s["phugoid"]) == {k for k in _phugoid.DIMENSIONAL_DERIVATIVE_NAMES}
-    assert set(s["approximations"]) == {"phillips"}  # no C_D/C_L: Eq. (38) does not apply
+    # No C_D/C_L: Eq. (38) does not apply.
+    assert set(s["approximations"]) == {"phillips", "phillips_full"}
     x_q = -14.216200553672952  # the case file's value
 
     def root(v: float) -> complex:
@@ -193,3 +194,6 @@ def test_analysis_sensitivities_of_a_dimensional_derivative_table_with_the_appro
     assert abs(exact - fd) <= 1e-6 * abs(exact) + 1e-12 * abs(root(x_q)) / h
     assert s["phugoid"]["x_q"]["value"] == x_q
     assert "damping_ratio" in s["approximations"]["phillips"]["phugoid"]["x_q"]
+    # x_q (R_x,q) enters phillips_full's ratios only.
+    assert s["approximations"]["phillips"]["phugoid"]["x_q"]["eigenvalue"] == [0.0, 0.0]
+    assert s["approximations"]["phillips_full"]["phugoid"]["x_q"]["eigenvalue"] != [0.0, 0.0]

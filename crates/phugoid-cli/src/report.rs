@@ -8,7 +8,7 @@ use phugoid_core::handling::{Category, ClassGroup};
 use phugoid_core::import::Provenance;
 use phugoid_core::mode::AmplitudeTime;
 use phugoid_core::report::{HandlingInputs, HandlingReport, Report};
-use phugoid_core::sensitivity::Sensitivities;
+use phugoid_core::sensitivity::{ModeSensitivities, Sensitivities};
 use phugoid_core::{Analysis, Complex64, Method, ModeSolution, Roots};
 use std::fmt::Write;
 
@@ -476,17 +476,27 @@ fn handling_table(out: &mut String, hq: &HandlingReport) {
 }
 
 /// The five inputs that move the exact phugoid's damping ratio most (the core's ranking by elasticity), as
-/// the change a +10% change of each gives (to first order), with what Eq. (34) (`phillips`) predicts
-/// beside it where it applies.
+/// the change a +10% change of each gives (to first order), with what `phillips` (Eq. 34) and
+/// `phillips_full` (Eq. 34 with the full model's ratios) predict beside it where they apply.
 fn sensitivity_lines(out: &mut String, s: &Sensitivities) {
-    let phillips = s.approximation(Method::Phillips);
+    let beside: Vec<(Method, &ModeSensitivities)> = [Method::Phillips, Method::PhillipsFull]
+        .into_iter()
+        .filter_map(|m| s.approximation(m).map(|p| (m, p)))
+        .collect();
+    let names: Vec<String> = beside
+        .iter()
+        .map(|(m, _)| match m {
+            Method::Phillips => "phillips (Eq. 34)".to_string(),
+            _ => format!("{} (Eq. 34 with the full model's ratios)", m.name()),
+        })
+        .collect();
     let _ = writeln!(
         out,
         "\nPhugoid damping sensitivity (exact, to first order; every other input held{})",
-        if phillips.is_some() {
-            "; in parentheses what phillips, Eq. (34), predicts"
+        if beside.is_empty() {
+            String::new()
         } else {
-            ""
+            format!("; in parentheses what {} predict", names.join(" and "))
         }
     );
     let ranked = s.phugoid.ranked_by_damping(5);
@@ -498,10 +508,17 @@ fn sensitivity_lines(out: &mut String, s: &Sensitivities) {
         );
     }
     for (key, elasticity) in ranked {
-        let beside = match phillips.map(|p| p.damping_ratio_elasticity(key)) {
-            Some(Some(e)) => format!(" (phillips {:+.2}%)", 10.0 * e),
-            Some(None) => " (phillips: none)".to_string(),
-            None => String::new(),
+        let predicted: Vec<String> = beside
+            .iter()
+            .map(|(m, p)| match p.damping_ratio_elasticity(key) {
+                Some(e) => format!("{} {:+.2}%", m.name(), 10.0 * e),
+                None => format!("{}: none", m.name()),
+            })
+            .collect();
+        let beside = if predicted.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", predicted.join(", "))
         };
         let _ = writeln!(out, "  +10% {key}: zeta {:+.2}%{beside}", 10.0 * elasticity);
     }

@@ -261,8 +261,8 @@ fn sensitivities_in_json_and_the_text_ranking() {
             );
         }
     }
-    // The text ranks five inputs by |elasticity|, as "+10% key: zeta +x% (phillips +y%)" with x = 10 x
-    // elasticity, y the same of Eq. (34)'s prediction.
+    // The text ranks five inputs by |elasticity|, as "+10% key: zeta +x% (phillips +y%, phillips_full
+    // +w%)" with x = 10 x elasticity, y and w the same of the two approximations' predictions.
     let out = phugoid(&["analyze", file.path().to_str().unwrap()]);
     let text = String::from_utf8_lossy(&out.stdout);
     let lines: Vec<&str> = text
@@ -279,9 +279,16 @@ fn sensitivities_in_json_and_the_text_ranking() {
         let pct: f64 = exact.trim_end_matches('%').parse().unwrap();
         let el = f(&s["phugoid"][key]["damping_ratio_elasticity"]);
         assert!((pct - 10.0 * el).abs() <= 0.006, "{key} {pct} {el}");
-        let pp: f64 = phillips.trim_end_matches("%)").parse().unwrap();
-        let ep = f(&s["approximations"]["phillips"]["phugoid"][key]["damping_ratio_elasticity"]);
-        assert!((pp - 10.0 * ep).abs() <= 0.006, "{key} {pp} {ep}");
+        let (phillips, full) = phillips.split_once(", phillips_full ").unwrap();
+        for (name, text) in [("phillips", phillips), ("phillips_full", full)] {
+            let pp: f64 = text
+                .trim_end_matches("%)")
+                .trim_end_matches('%')
+                .parse()
+                .unwrap();
+            let ep = f(&s["approximations"][name]["phugoid"][key]["damping_ratio_elasticity"]);
+            assert!((pp - 10.0 * ep).abs() <= 0.006, "{name} {key} {pp} {ep}");
+        }
         assert!(pct.abs() <= last + 0.01);
         last = pct.abs();
     }

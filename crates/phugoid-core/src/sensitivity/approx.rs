@@ -1,9 +1,10 @@
-//! The sensitivities Phillips' closed forms predict: `phillips` (Eq. 34) and `phillips_level` (Eq. 38), each
-//! differentiated exactly on dual numbers along every input of the case (through the same chain rule as
-//! the exact sensitivities), so that a designer sees whether the approximation also tells *what to change*.
+//! The sensitivities Phillips' closed forms predict: `phillips` (Eq. 34), `phillips_level` (Eq. 38) and
+//! `phillips_full` (Eq. 34 with the full model's ratios, `docs/phillips-full.md`), each differentiated
+//! exactly on dual numbers along every input of the case (through the same chain rule as the exact
+//! sensitivities), so that a designer sees whether the approximation also tells *what to change*.
 //!
-//! Both forms are `lambda = re ± sqrt(disc)` (upper root `re + i sqrt(-disc)` where `disc < 0`), with
-//! (`R_s`, `R_d`, `R_p` of Eqs. 35-37)
+//! All are `lambda = re ± sqrt(disc)` (upper root `re + i sqrt(-disc)` where `disc < 0`), with
+//! (`R_s`, `R_d`, `R_p` of Eqs. 35-37, or their full-model forms, Eqs. 35'-37')
 //!
 //! ```text
 //! Eq. (34): re = (R_z/2) [(R_x/R_z) + R_d - R_p],   disc = -(R_z/2)^2 [-(4 R_g/R_z) R_s - ((R_x/R_z) + R_d)^2]
@@ -11,19 +12,27 @@
 //! ```
 //!
 //! evaluated on the derivatives the approximations are evaluated on ([`crate::Model::effective`]: R_x, R_z,
-//! R_M with their speed parts; the full model's other terms do not enter). A test holds the dual values to
-//! [`crate::approx::phillips`]'s.
+//! R_M with their speed parts; in `phillips` and `phillips_level` the full model's other terms do not
+//! enter, in `phillips_full` they do, through [`crate::longitudinal::phillips_full::ratios`]' formulas
+//! written here without their shortcuts for zero terms, which would drop a derivative along a term that
+//! is zero). A test holds the dual values to [`crate::approx::phillips`]'s and
+//! [`crate::longitudinal::phillips_full`]'s.
 
 use super::dual::Dual;
 use super::inputs::InputDerivatives;
 use super::mode::PairDerivative;
 use super::{is_double_root, ModeSensitivities, Sensitivity};
 use crate::approx::Method;
+use crate::longitudinal::derivatives::sin_cos;
 use crate::Model;
 use num_complex::Complex64;
 
 /// The approximations whose sensitivities are reported.
-pub const METHODS: [Method; 2] = [Method::Phillips, Method::PhillipsLevel];
+pub const METHODS: [Method; 3] = [
+    Method::Phillips,
+    Method::PhillipsLevel,
+    Method::PhillipsFull,
+];
 
 /// Eqs. (35)-(37) on duals: `(R_s, R_d, R_p)`, `None` where `R_M,alpha - R_z,alpha R_M,q = 0`.
 fn ratios(r: &[Dual; 8]) -> Option<(Dual, Dual, Dual)> {
@@ -36,24 +45,66 @@ fn ratios(r: &[Dual; 8]) -> Option<(Dual, Dual, Dual)> {
     Some((rs, rx_alpha * rm_q / den, rg * rs * (rz_alpha + rm_q) / den))
 }
 
-/// `(re, disc)` of `method` on duals, `None` where it does not apply.
-fn closed_form(method: Method, r: &[Dual; 8], cd_over_cl: Option<Dual>) -> Option<(Dual, Dual)> {
-    let (rs, rd, rp) = ratios(r)?;
+/// Eqs. (35')-(37') on duals (`docs/phillips-full.md`; [`crate::longitudinal::phillips_full::ratios`]):
+/// `(R_s, R_d, R_p)` of the effective eight `r`, the full model's terms `e` (in the order of
+/// [`crate::longitudinal::FullDerivatives::EXTRA_NAMES`]) and the climb's `(sin, cos)`; `None` where
+/// `(1 + R_z,q) R_M,alpha - R_z,alpha R_M,q = 0` or `R_z = 0`.
+fn full_ratios(r: &[Dual; 8], e: &[Dual; 8], sin: Dual, cos: Dual) -> Option<(Dual, Dual, Dual)> {
+    let [rx, rz, _, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = *r;
+    let [_, _, rm_u, rx_q, rz_q, rz_alpha_dot, rm_alpha_dot, _] = *e;
+    let one = Dual::c(1.0);
+    let z = one + rz_q;
+    let m = one - rz_alpha_dot;
+    let den = z * rm_alpha - rz_alpha * rm_q;
+    if den.v == 0.0 || !den.v.is_finite() || rz.v == 0.0 {
+        return None;
+    }
+    let s = rz_alpha + m * rm_q + z * rm_alpha_dot;
+    let climb = cos - (rx / rz) * sin;
+    let stability =
+        climb * (rm_alpha / den) - rm_u * (cos * rz_alpha - sin * rx_alpha) / (rz * den);
+    let pitch = rx_alpha * rm_q
+        + rm_alpha * (rg * sin / rz - rx_q)
+        + rm_u * (rx_q * rz_alpha - z * rx_alpha) / rz;
+    let speed_phase = -(rg * (m * cos * rm_u / rz));
+    let phase = rg * stability * s - rg * climb * rm_alpha_dot;
+    Some((stability, pitch / den, (phase + speed_phase) / den))
+}
+
+/// A point's derivatives on duals: the effective eight, the full model's eight terms, the climb's sine
+/// and cosine, and C_D/C_L where the case has it.
+struct Point {
+    r: [Dual; 8],
+    e: [Dual; 8],
+    sin: Dual,
+    cos: Dual,
+    cd_over_cl: Option<Dual>,
+}
+
+/// Eq. (34) on duals with the ratios `(R_s, R_d, R_p)`: `(re, disc)`, `None` where `R_z = 0`.
+fn eq34(r: &[Dual; 8], (rs, rd, rp): (Dual, Dual, Dual)) -> Option<(Dual, Dual)> {
     let [rx, rz, _, rg, ..] = *r;
+    if rz.v == 0.0 {
+        return None;
+    }
+    let h = 0.5 * rz;
+    let x = rx / rz + rd;
+    let under = -((4.0 * rg / rz) * rs) - x * x;
+    Some((h * (x - rp), -(h * h * under)))
+}
+
+/// `(re, disc)` of `method` on duals, `None` where it does not apply.
+fn closed_form(method: Method, p: &Point) -> Option<(Dual, Dual)> {
+    let r = &p.r;
     match method {
-        Method::Phillips => {
-            if rz.v == 0.0 {
-                return None;
-            }
-            let h = 0.5 * rz;
-            let x = rx / rz + rd;
-            let under = -((4.0 * rg / rz) * rs) - x * x;
-            Some((h * (x - rp), -(h * h * under)))
-        }
+        Method::Phillips => eq34(r, ratios(r)?),
         Method::PhillipsLevel => {
-            let x = cd_over_cl? + rd;
+            let (rs, rd, rp) = ratios(r)?;
+            let rg = r[3];
+            let x = p.cd_over_cl? + rd;
             Some((rg * (-x + rp), -(rg * rg * (2.0 * rs - x * x))))
         }
+        Method::PhillipsFull => eq34(r, full_ratios(r, &p.e, p.sin, p.cos)?),
         _ => None,
     }
 }
@@ -88,26 +139,32 @@ pub(crate) fn phugoid(
 ) -> Option<ModeSensitivities> {
     let eff = model.effective();
     let values = eff.derivatives.to_array();
+    let extras = model.extras;
     let rate = model.scales.map(|s| s.rate_factor());
-    // Along an input, the effective R_x, R_z, R_M move with their speed parts too.
-    let seeded = |input: &InputDerivatives| -> [Dual; 8] {
-        std::array::from_fn(|k| Dual {
-            v: values[k],
-            d: input.derivatives[k] + if k < 3 { input.derivatives[8 + k] } else { 0.0 },
-        })
+    let (sin, cos) = sin_cos(extras[7]);
+    // Along an input, the effective R_x, R_z, R_M move with their speed parts too; the climb's sine and
+    // cosine with the climb angle.
+    let point = |input: Option<&InputDerivatives>| -> Point {
+        let d = |k: usize| input.map_or(0.0, |i| i.derivatives[k]);
+        let dual = |v: f64, d: f64| Dual { v, d };
+        Point {
+            r: std::array::from_fn(|k| dual(values[k], d(k) + if k < 3 { d(8 + k) } else { 0.0 })),
+            e: std::array::from_fn(|k| dual(extras[k], d(8 + k))),
+            sin: dual(sin, d(15) * cos),
+            cos: dual(cos, -d(15) * sin),
+            cd_over_cl: eff
+                .cd_over_cl
+                .map(|v| dual(v, input.map_or(0.0, |i| i.cd_over_cl))),
+        }
     };
-    let (re, disc) = closed_form(method, &values.map(Dual::c), eff.cd_over_cl.map(Dual::c))?;
+    let (re, disc) = closed_form(method, &point(None))?;
     let (l, _) = pair_of(re, disc);
     let distance = (l[0] - l[1]).norm() / l[0].norm();
     let unbounded = is_double_root(distance);
     let list = inputs
         .iter()
         .map(|input| {
-            let cd_over_cl = eff.cd_over_cl.map(|v| Dual {
-                v,
-                d: input.cd_over_cl,
-            });
-            let s = match closed_form(method, &seeded(input), cd_over_cl) {
+            let s = match closed_form(method, &point(Some(input))) {
                 Some((re, disc)) if !unbounded => {
                     let (l, dl) = pair_of(re, disc);
                     Sensitivity::Bounded(
@@ -137,32 +194,48 @@ pub(crate) fn phugoid(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::approx::phillips::{eq34, eq38};
-    use crate::damping::PhugoidRatios;
-    use crate::{Derivatives, Roots};
+    use crate::approx::{estimate_roots, NotApplicable};
+    use crate::Roots;
 
-    /// The dual evaluation's values are those of `approx::phillips` (Eqs. 34 and 38).
+    /// The undifferentiated point of `model`.
+    fn constant(model: &Model) -> Point {
+        let eff = model.effective();
+        let (sin, cos) = sin_cos(model.extras[7]);
+        Point {
+            r: eff.derivatives.to_array().map(Dual::c),
+            e: model.extras.map(Dual::c),
+            sin: Dual::c(sin),
+            cos: Dual::c(cos),
+            cd_over_cl: eff.cd_over_cl.map(Dual::c),
+        }
+    }
+
+    /// The dual evaluation's values are the methods' own roots (`approx::phillips`, Eqs. 34 and 38;
+    /// `longitudinal::phillips_full`), on the paper's airplane and on a full-model one in a climb with
+    /// every new term non-zero.
     #[test]
     fn values_are_the_closed_forms() {
-        let d = Derivatives::PAPER;
-        let r = d.to_array().map(Dual::c);
-        let ratios = PhugoidRatios::new(&d).unwrap();
-        let cdcl = 0.050 / 0.393;
-        for (method, want) in [
-            (Method::Phillips, eq34(&d, &ratios).unwrap()),
-            (Method::PhillipsLevel, eq38(&d, cdcl, &ratios)),
-        ] {
-            let (re, disc) = closed_form(method, &r, Some(Dual::c(cdcl))).unwrap();
-            let (l, _) = pair_of(re, disc);
-            let Roots::Oscillatory(w) = want else {
-                panic!("the paper's phugoid is oscillatory")
-            };
-            assert!(
-                (l[0] - w.0).norm() <= 1e-15 * w.0.norm(),
-                "{method:?} {} {}",
-                l[0],
-                w.0
-            );
+        let mut full = Model::paper();
+        full.extras = [-2e-4, -3e-4, 1e-5, -1e-4, -4e-3, -2e-3, -3e-3, 0.1];
+        let mut checked = 0;
+        for model in [Model::paper(), full] {
+            for method in METHODS {
+                let want: Result<Roots, NotApplicable> = estimate_roots(method, &model);
+                let Ok(Roots::Oscillatory(w)) = want else {
+                    panic!("{method:?}: an oscillatory phugoid here")
+                };
+                let (re, disc) = closed_form(method, &constant(&model)).unwrap();
+                let (l, _) = pair_of(re, disc);
+                // The same formulas, some without the closed form's shortcuts for zero terms.
+                assert!(
+                    (l[0] - w.0).norm() <= 1e-14 * w.0.norm(),
+                    "{method:?} {} {}",
+                    l[0],
+                    w.0
+                );
+                checked += 1;
+            }
         }
+        assert_eq!(checked, 6);
     }
 }
