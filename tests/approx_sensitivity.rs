@@ -270,3 +270,109 @@ fn phillips_full_sensitivities_match_the_complex_step() {
     }
     assert_eq!(checked, 8 * 16);
 }
+
+/// The closed forms' sensitivities over columns (`batch::approx_sensitivities`) are, point by point, the
+/// scalar ones along each of the sixteen derivatives and the method's own root, on Eq. (1) and full-model
+/// columns; a point where Eq. (38) has no C_D/C_L is not applicable; an invalid point is marked so.
+#[test]
+fn the_batch_is_the_scalar_closed_form_sensitivities() {
+    use phugoid_core::batch::{
+        self, BatchOptions, DerivativeColumns, ModeOutput, SensitivityOutput,
+    };
+    use phugoid_core::sensitivity::{approx::METHODS, gradient_names, GRADIENT_LEN};
+    use phugoid_core::Status;
+    let mut rng = Lcg(23);
+    let n = 37;
+    let points: Vec<([f64; 16], f64)> = (0..n)
+        .map(|i| {
+            let mut a = [0.0; 16];
+            for (x, p) in a.iter_mut().zip(Model::paper().derivatives.to_array()) {
+                *x = p * (1.0 + 0.5 * (rng.next() - 0.5));
+            }
+            a[2] = 2e-5 * (rng.next() - 0.5);
+            if i == 5 {
+                a[3] = -1.0;
+            }
+            if i % 2 == 0 {
+                a[8..].copy_from_slice(&[
+                    -2e-4 * (0.5 + rng.next()),
+                    -3e-4 * (0.5 + rng.next()),
+                    1e-5 * (rng.next() - 0.5),
+                    -1e-4 * (0.5 + rng.next()),
+                    -4e-3 * (0.5 + rng.next()),
+                    -2e-3 * (0.5 + rng.next()),
+                    -3e-3 * (0.5 + rng.next()),
+                    (30.0 * rng.next() - 15.0_f64).to_radians(),
+                ]);
+            }
+            (a, 0.127 * (1.0 + 0.4 * (rng.next() - 0.5)))
+        })
+        .collect();
+    let columns: Vec<Vec<f64>> = (0..16)
+        .map(|j| points.iter().map(|p| p.0[j]).collect())
+        .collect();
+    let ratio: Vec<f64> = points.iter().map(|p| p.1).collect();
+    let cols = DerivativeColumns::new(std::array::from_fn(|j| columns[j].as_slice()))
+        .unwrap()
+        .with_extras(std::array::from_fn(|j| Some(columns[8 + j].as_slice())))
+        .unwrap();
+    let mut checked = 0;
+    for method in METHODS {
+        for with_ratio in [true, false] {
+            let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
+            let mut g = vec![Complex64::new(0.0, 0.0); GRADIENT_LEN * n];
+            batch::approx_sensitivities(
+                method,
+                &cols,
+                with_ratio.then_some(ratio.as_slice()),
+                SensitivityOutput {
+                    mode: ModeOutput {
+                        re: &mut re,
+                        im: &mut im,
+                        status: &mut st,
+                        vector: None,
+                    },
+                    gradient: Some(&mut g),
+                },
+                &BatchOptions {
+                    chunk_size: 8,
+                    ..BatchOptions::default()
+                },
+            )
+            .unwrap();
+            for (i, (p, r)) in points.iter().enumerate() {
+                let gi = &g[GRADIENT_LEN * i..GRADIENT_LEN * (i + 1)];
+                if i == 5 {
+                    assert_eq!(st[i], Status::InvalidInput.code());
+                    assert!(gi.iter().all(|z| z.re.is_nan()));
+                    continue;
+                }
+                let mut m = Model::paper();
+                m.scales = None;
+                m.derivatives = Derivatives::from_array(p[..8].try_into().unwrap());
+                m.extras = p[8..].try_into().unwrap();
+                m.cd_over_cl = with_ratio.then_some(*r);
+                let s = sensitivities(&CaseSpec::Derivatives(m)).unwrap();
+                let Some(scalar) = s.approximation(method) else {
+                    assert_eq!(st[i], Status::NotApplicable.code(), "{method:?} {i}");
+                    assert!(re[i].is_nan() && gi.iter().all(|z| z.re.is_nan()));
+                    continue;
+                };
+                let Roots::Oscillatory(l) = estimate_roots(method, &m).unwrap() else {
+                    panic!("oscillatory")
+                };
+                assert_eq!(st[i], Status::Oscillatory.code());
+                assert_eq!(Complex64::new(re[i], im[i]), l.0, "{method:?} {i}");
+                for (k, key) in gradient_names().into_iter().enumerate() {
+                    let Some(Sensitivity::Bounded(d)) = scalar.get(key) else {
+                        panic!("{key}")
+                    };
+                    assert_eq!(gi[k], d.eigenvalue, "{method:?} {i} {key}");
+                    checked += 1;
+                }
+            }
+        }
+    }
+    // phillips and phillips_full at every valid point with and without C_D/C_L, phillips_level with it.
+    assert_eq!(checked, 5 * (n - 1) * 16);
+}

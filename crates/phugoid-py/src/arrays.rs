@@ -15,7 +15,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-fn check_per_second(form: &Form, per_second: bool) -> PyResult<()> {
+pub(crate) fn check_per_second(form: &Form, per_second: bool) -> PyResult<()> {
     if per_second && !form.has_scales() {
         return Err(PyValueError::new_err(
             "per_second=True needs the reference scales: give airspeed (m/s) and chord (m) with \

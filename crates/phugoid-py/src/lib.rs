@@ -87,6 +87,7 @@ fn _phugoid(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "SENSITIVITY_NAMES",
         phugoid_core::sensitivity::gradient_names().to_vec(),
     )?;
+    m.add("SENSITIVITY_METHODS", sensitivity::methods())?;
     m.add("CHUNK", parallel::CHUNK)?;
     Ok(())
 }

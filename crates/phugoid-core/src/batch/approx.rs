@@ -1,11 +1,16 @@
-//! An approximation's phugoid over a batch, point by point.
+//! An approximation's phugoid, and the sensitivities it predicts, over a batch, point by point.
 
-use super::{exact_phugoid, parallel, BatchOptions, BatchStats, DerivativeColumns, ModeOutput};
+use super::{
+    exact_phugoid, exact_sensitivities, parallel, BatchOptions, BatchStats, DerivativeColumns,
+    ModeOutput, SensitivityOutput,
+};
 use crate::approx::{self, Method};
 use crate::error::InputError;
 use crate::mode::ModeSolution;
+use crate::sensitivity::{self, GRADIENT_LEN};
 use crate::status::Status;
 use crate::Model;
+use num_complex::Complex64;
 
 /// The phugoid of every point by `method`; `cd_over_cl` (one value per point) is needed by
 /// `classic` and `phillips_level` (without it their points are [`Status::NotApplicable`]).
@@ -21,39 +26,11 @@ pub fn approx_phugoid(
         return exact_phugoid(cols, out, options);
     }
     cols.check_uniform()?;
-    let n = cols.len();
-    out.check(n, "phugoid")?;
-    if let Some(r) = cd_over_cl {
-        if r.len() != n {
-            return Err(InputError::new(
-                "derivatives.cd_over_cl (length)",
-                r.len() as f64,
-                "the same length as derivatives.rx",
-            ));
-        }
-    }
+    out.check(cols.len(), "phugoid")?;
+    check_ratio(cols, cd_over_cl)?;
     let full = cols.is_full();
     over_points(cols, out, options, |i, with_vector| {
-        // The full model's terms go with the derivatives: `estimate` gives the paper's methods the
-        // effective derivatives and `phillips_full` the whole model.
-        let (derivatives, extras) = if full {
-            let d = cols.get_full(i);
-            d.validate().map_err(|_| Status::InvalidInput)?;
-            (d.base, d.extras())
-        } else {
-            let d = cols.get(i);
-            d.validate().map_err(|_| Status::InvalidInput)?;
-            (d, [0.0; 8])
-        };
-        let model = Model {
-            derivatives,
-            extras,
-            cd_over_cl: cd_over_cl.map(|r| r[i]),
-            scales: None,
-        };
-        if model.cd_over_cl.is_some_and(|r| !r.is_finite()) {
-            return Err(Status::InvalidInput);
-        }
+        let model = model_at(cols, full, cd_over_cl, i)?;
         // Without a vector output the eigenvector is not built: it is most of an approximation's cost.
         let result = if with_vector {
             approx::estimate(method, &model)
@@ -65,6 +42,119 @@ pub fn approx_phugoid(
         };
         result.map_err(|_| Status::NotApplicable)
     })
+}
+
+/// `cd_over_cl`, where given, has one value per point.
+fn check_ratio(cols: &DerivativeColumns, cd_over_cl: Option<&[f64]>) -> Result<(), InputError> {
+    match cd_over_cl {
+        Some(r) if r.len() != cols.len() => Err(InputError::new(
+            "derivatives.cd_over_cl (length)",
+            r.len() as f64,
+            "the same length as derivatives.rx",
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// Point `i` as the approximations take it (the full model's terms with the derivatives: `estimate`
+/// gives the paper's methods the effective derivatives and `phillips_full` the whole model), or
+/// [`Status::InvalidInput`].
+fn model_at(
+    cols: &DerivativeColumns,
+    full: bool,
+    cd_over_cl: Option<&[f64]>,
+    i: usize,
+) -> Result<Model, Status> {
+    let (derivatives, extras) = if full {
+        let d = cols.get_full(i);
+        d.validate().map_err(|_| Status::InvalidInput)?;
+        (d.base, d.extras())
+    } else {
+        let d = cols.get(i);
+        d.validate().map_err(|_| Status::InvalidInput)?;
+        (d, [0.0; 8])
+    };
+    let model = Model {
+        derivatives,
+        extras,
+        cd_over_cl: cd_over_cl.map(|r| r[i]),
+        scales: None,
+    };
+    if model.cd_over_cl.is_some_and(|r| !r.is_finite()) {
+        return Err(Status::InvalidInput);
+    }
+    Ok(model)
+}
+
+/// The phugoid sensitivities `method` predicts at every point: its root and status in `out.mode` and, when
+/// asked for, its `d lambda / d R` along the sixteen derivatives per unit tau
+/// ([`sensitivity::approx::phugoid_gradient`]: the closed form differentiated on duals; C_D/C_L held).
+/// `cd_over_cl` as for [`approx_phugoid`]. A point where the method does not apply (or `method` has no
+/// closed-form sensitivities: [`sensitivity::approx::METHODS`]) is NaN with [`Status::NotApplicable`]; at
+/// or near a double root the root is written, the gradient NaN and the status [`Status::NotApplicable`],
+/// as [`exact_sensitivities`]. `Method::Exact` is [`exact_sensitivities`] of the phugoid.
+///
+/// Errors only for slices of unequal lengths (naming the slice).
+pub fn approx_sensitivities(
+    method: Method,
+    cols: &DerivativeColumns,
+    cd_over_cl: Option<&[f64]>,
+    out: SensitivityOutput,
+    options: &BatchOptions,
+) -> Result<BatchStats, InputError> {
+    if method == Method::Exact {
+        return exact_sensitivities(cols, out, None, options);
+    }
+    cols.check_uniform()?;
+    out.check(cols.len(), "phugoid")?;
+    check_ratio(cols, cd_over_cl)?;
+    let full = cols.is_full();
+    let chunk = options.chunk_size.max(1);
+    let jobs: Vec<(usize, SensitivityOutput)> = out
+        .split(chunk)
+        .into_iter()
+        .enumerate()
+        .map(|(k, o)| (k * chunk, o))
+        .collect();
+    let nan = Complex64::new(f64::NAN, f64::NAN);
+    let work = |(start, mut o): (usize, SensitivityOutput)| {
+        let mut stats = BatchStats {
+            points: o.mode.re.len(),
+            ..BatchStats::default()
+        };
+        for i in 0..o.mode.re.len() {
+            let answer = model_at(cols, full, cd_over_cl, start + i).and_then(|m| {
+                sensitivity::approx::phugoid_gradient(method, &m).ok_or(Status::NotApplicable)
+            });
+            let gradient = match answer {
+                Ok((l, gradient)) => {
+                    o.mode.re[i] = l.re;
+                    o.mode.im[i] = l.im;
+                    o.mode.status[i] = match gradient {
+                        None => Status::NotApplicable,
+                        Some(_) if l.im == 0.0 => Status::Real,
+                        Some(_) => Status::Oscillatory,
+                    }
+                    .code();
+                    gradient
+                }
+                Err(status) => {
+                    o.mode.write_nan(i, status.code());
+                    None
+                }
+            };
+            if let Some(g) = o.gradient.as_deref_mut() {
+                let g = &mut g[GRADIENT_LEN * i..GRADIENT_LEN * (i + 1)];
+                match gradient {
+                    Some(grad) => g.copy_from_slice(&grad),
+                    None => g.fill(nan),
+                }
+            }
+        }
+        stats.count_status(&o.mode);
+        stats
+    };
+    Ok(parallel(jobs, options, work))
 }
 
 /// The phugoid of every point by Phillips' approximation re-derived for the full model

@@ -39,7 +39,7 @@ mod source;
 mod tests;
 mod vector_pass;
 
-pub use approx::{approx_phugoid, phillips_full_phugoid};
+pub use approx::{approx_phugoid, approx_sensitivities, phillips_full_phugoid};
 pub use columns::{DerivativeColumns, ModeOutput};
 pub(crate) use eigenvalues::exact_eigenvalues;
 #[doc(hidden)]

@@ -42,7 +42,7 @@ pub struct SensitivityOutput<'a> {
 }
 
 impl<'a> SensitivityOutput<'a> {
-    fn check(&self, n: usize, what: &str) -> Result<(), InputError> {
+    pub(super) fn check(&self, n: usize, what: &str) -> Result<(), InputError> {
         self.mode.check(n, what)?;
         let len = self.gradient.as_ref().map_or(GRADIENT_LEN * n, |g| g.len());
         if self.mode.vector.is_some() || len != GRADIENT_LEN * n {
@@ -55,7 +55,7 @@ impl<'a> SensitivityOutput<'a> {
         Ok(())
     }
 
-    fn split(self, chunk: usize) -> Vec<SensitivityOutput<'a>> {
+    pub(super) fn split(self, chunk: usize) -> Vec<SensitivityOutput<'a>> {
         let mut rest = self.gradient;
         self.mode
             .split(chunk)

@@ -19,6 +19,7 @@
 //! [`crate::longitudinal::phillips_full`]'s.
 
 use super::dual::Dual;
+use super::eigen::GRADIENT_LEN;
 use super::inputs::InputDerivatives;
 use super::mode::PairDerivative;
 use super::{is_double_root, ModeSensitivities, Sensitivity};
@@ -130,6 +131,50 @@ fn pair_of(re: Dual, disc: Dual) -> ([Complex64; 2], [Complex64; 2]) {
     }
 }
 
+/// The point of `model` on duals along the direction `d` of the sixteen derivatives (the order of
+/// [`super::gradient_names`]) and `dcd` of C_D/C_L: the effective R_x, R_z, R_M move with their speed
+/// parts too, the climb's sine and cosine with the climb angle.
+fn point_of(model: &Model, d: &[f64; GRADIENT_LEN], dcd: f64) -> Point {
+    let eff = model.effective();
+    let values = eff.derivatives.to_array();
+    let extras = model.extras;
+    let (sin, cos) = sin_cos(extras[7]);
+    let dual = |v: f64, d: f64| Dual { v, d };
+    Point {
+        r: std::array::from_fn(|k| dual(values[k], d[k] + if k < 3 { d[8 + k] } else { 0.0 })),
+        e: std::array::from_fn(|k| dual(extras[k], d[8 + k])),
+        sin: dual(sin, d[15] * cos),
+        cos: dual(cos, -d[15] * sin),
+        cd_over_cl: eff.cd_over_cl.map(|v| dual(v, dcd)),
+    }
+}
+
+/// What `method` predicts at one point: its phugoid's governing root (upper half-plane, or the larger
+/// real root), per unit tau, and `d lambda / d R` along the sixteen derivatives (the order of
+/// [`super::gradient_names`]; C_D/C_L held), `None` at or near a double root (no derivative there).
+/// `None` where the method does not apply (or is not one of [`METHODS`]).
+pub fn phugoid_gradient(
+    method: Method,
+    model: &Model,
+) -> Option<(Complex64, Option<[Complex64; GRADIENT_LEN]>)> {
+    if !METHODS.contains(&method) {
+        return None;
+    }
+    let (re, disc) = closed_form(method, &point_of(model, &[0.0; GRADIENT_LEN], 0.0))?;
+    let (l, _) = pair_of(re, disc);
+    if is_double_root((l[0] - l[1]).norm() / l[0].norm()) {
+        return Some((l[0], None));
+    }
+    let mut grad = [Complex64::new(0.0, 0.0); GRADIENT_LEN];
+    for (k, g) in grad.iter_mut().enumerate() {
+        let mut d = [0.0; GRADIENT_LEN];
+        d[k] = 1.0;
+        let (re, disc) = closed_form(method, &point_of(model, &d, 0.0))?;
+        *g = pair_of(re, disc).1[0];
+    }
+    Some((l[0], Some(grad)))
+}
+
 /// The phugoid sensitivities `method` predicts for every input, `None` where the method does not apply
 /// (or needs C_D/C_L the case does not have).
 pub(crate) fn phugoid(
@@ -137,25 +182,10 @@ pub(crate) fn phugoid(
     model: &Model,
     inputs: &[InputDerivatives],
 ) -> Option<ModeSensitivities> {
-    let eff = model.effective();
-    let values = eff.derivatives.to_array();
-    let extras = model.extras;
     let rate = model.scales.map(|s| s.rate_factor());
-    let (sin, cos) = sin_cos(extras[7]);
-    // Along an input, the effective R_x, R_z, R_M move with their speed parts too; the climb's sine and
-    // cosine with the climb angle.
-    let point = |input: Option<&InputDerivatives>| -> Point {
-        let d = |k: usize| input.map_or(0.0, |i| i.derivatives[k]);
-        let dual = |v: f64, d: f64| Dual { v, d };
-        Point {
-            r: std::array::from_fn(|k| dual(values[k], d(k) + if k < 3 { d(8 + k) } else { 0.0 })),
-            e: std::array::from_fn(|k| dual(extras[k], d(8 + k))),
-            sin: dual(sin, d(15) * cos),
-            cos: dual(cos, -d(15) * sin),
-            cd_over_cl: eff
-                .cd_over_cl
-                .map(|v| dual(v, input.map_or(0.0, |i| i.cd_over_cl))),
-        }
+    let point = |input: Option<&InputDerivatives>| match input {
+        None => point_of(model, &[0.0; GRADIENT_LEN], 0.0),
+        Some(i) => point_of(model, &i.derivatives, i.cd_over_cl),
     };
     let (re, disc) = closed_form(method, &point(None))?;
     let (l, _) = pair_of(re, disc);
@@ -197,19 +227,6 @@ mod tests {
     use crate::approx::{estimate_roots, NotApplicable};
     use crate::Roots;
 
-    /// The undifferentiated point of `model`.
-    fn constant(model: &Model) -> Point {
-        let eff = model.effective();
-        let (sin, cos) = sin_cos(model.extras[7]);
-        Point {
-            r: eff.derivatives.to_array().map(Dual::c),
-            e: model.extras.map(Dual::c),
-            sin: Dual::c(sin),
-            cos: Dual::c(cos),
-            cd_over_cl: eff.cd_over_cl.map(Dual::c),
-        }
-    }
-
     /// The dual evaluation's values are the methods' own roots (`approx::phillips`, Eqs. 34 and 38;
     /// `longitudinal::phillips_full`), on the paper's airplane and on a full-model one in a climb with
     /// every new term non-zero.
@@ -224,7 +241,8 @@ mod tests {
                 let Ok(Roots::Oscillatory(w)) = want else {
                     panic!("{method:?}: an oscillatory phugoid here")
                 };
-                let (re, disc) = closed_form(method, &constant(&model)).unwrap();
+                let (re, disc) =
+                    closed_form(method, &point_of(&model, &[0.0; GRADIENT_LEN], 0.0)).unwrap();
                 let (l, _) = pair_of(re, disc);
                 // The same formulas, some without the closed form's shortcuts for zero terms.
                 assert!(

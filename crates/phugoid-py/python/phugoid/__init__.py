@@ -10,7 +10,8 @@ not oscillatory, with ``return_status=True`` saying which):
 - :func:`eigenvalues` / :func:`eigenvalues_dimensional`: the phugoid eigenvalue by any method;
 - :func:`exact` / :func:`exact_dimensional`: the exact eigenvalue and eigenvector of Eq. (1);
 - :func:`derivatives`: Eq. (4), dimensional data to the eight dimensionless derivatives;
-- :func:`sensitivities`: the exact ``d lambda / d R`` of a mode to each derivative (:data:`SENSITIVITY_NAMES`).
+- :func:`sensitivities`: the exact ``d lambda / d R`` of a mode to each derivative (:data:`SENSITIVITY_NAMES`), or
+  what a closed form predicts (:data:`SENSITIVITY_METHODS`).
 
 One airplane: :class:`Case` (keyword arguments or :meth:`Case.from_toml`) and its :meth:`Case.analyze`
 (:class:`Analysis`: the exact phugoid and short period, every approximation, the ratios of Eqs. (35)-(37) and
@@ -66,6 +67,7 @@ __all__ = [
     "derivatives",
     "sensitivities",
     "SENSITIVITY_NAMES",
+    "SENSITIVITY_METHODS",
     "levels",
     "Case",
     "Analysis",
@@ -94,6 +96,9 @@ EQUATIONS: dict[str, str] = dict(_phugoid.EQUATIONS)
 #: list): Eq. (1)'s ``rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q``, then the full model's ``rx_u,
 #: rz_u, rm_u, rx_q, rz_q, rz_alpha_dot, rm_alpha_dot, climb_angle``.
 SENSITIVITY_NAMES: tuple[str, ...] = tuple(_phugoid.SENSITIVITY_NAMES)
+#: The methods :func:`sensitivities` takes: ``exact`` and the closed forms whose sensitivities the core
+#: differentiates.
+SENSITIVITY_METHODS: tuple[str, ...] = tuple(_phugoid.SENSITIVITY_METHODS)
 
 
 #: Why a point of an array result is (or is not) NaN: one ``uint8`` per point with ``return_status=True``, and
@@ -290,38 +295,47 @@ def sensitivities(
     method: str = "exact",
     *,
     mode: str = "phugoid",
+    per_second: bool = False,
     return_status: bool = False,
     threads: int | None = None,
     **inputs: Any,
 ) -> Any:
-    """The exact derivative of a mode's eigenvalue with respect to each dimensionless derivative, at every
-    broadcast point.
+    """The derivative of a mode's eigenvalue with respect to each dimensionless derivative, at every
+    broadcast point: exact, or what a closed-form approximation of the phugoid predicts.
 
-    ``d lambda / d R = w^T (dA/dR - lambda dE/dR) v / (w^T E v)`` from the left and right eigenvectors ``w``,
-    ``v`` of the full model (Eq. 1 when its terms are absent; ``E`` is the mass matrix of the alpha-dot
-    terms): analytic, no finite differences; each derivative with every other one held.
+    ``method="exact"``: ``d lambda / d R = w^T (dA/dR - lambda dE/dR) v / (w^T E v)`` from the left and right
+    eigenvectors ``w``, ``v`` of the full model (Eq. 1 when its terms are absent; ``E`` is the mass matrix of
+    the alpha-dot terms). ``"phillips"`` (Eq. 34), ``"phillips_level"`` (Eq. 38, needs ``cd_over_cl``) and
+    ``"phillips_full"`` (Eq. 34 with the full model's ratios): the closed form differentiated (the phugoid
+    only). All analytic, no finite differences; each derivative with every other one (and C_D/C_L) held.
 
-    Parameters are those of :func:`exact` (the eight derivatives, the full model's optional terms; no
-    ``per_second``, no ``out``), plus ``method``: ``"exact"`` (the only one).
+    Parameters are those of :func:`eigenvalues` (the eight derivatives, ``cd_over_cl``, ``airspeed`` and
+    ``chord``, the full model's optional terms; no ``out``), plus ``method`` (one of
+    :data:`SENSITIVITY_METHODS`), ``mode`` (``"phugoid"`` or, exact only, ``"short_period"``) and
+    ``per_second``: the derivatives of the eigenvalue in 1/s, ``(2 V0 / cbar) d lambda / d R`` (needs
+    ``airspeed`` and ``chord``), instead of per unit tau.
 
     Returns
     -------
     gradient
         complex128 of shape ``(..., 16)``: ``d lambda / d R`` of the mode's upper-half-plane root (or the
-        larger root of a real pair), per unit tau, the last axis in the order of :data:`SENSITIVITY_NAMES`.
+        larger root of a real pair), the last axis in the order of :data:`SENSITIVITY_NAMES`.
         NaN+NaNj where the mode is at or near a double root (no derivative exists there: status
-        ``NOT_APPLICABLE``) or the solver failed. With ``return_status``, ``(gradient, status)``.
+        ``NOT_APPLICABLE``), where an approximation does not apply (status ``NOT_APPLICABLE``) or the solver
+        failed. With ``return_status``, ``(gradient, status)``.
 
     Raises
     ------
     ValueError
-        ``method`` other than ``"exact"``, ``mode`` other than ``"phugoid"``/``"short_period"``, and as
-        :func:`exact` for bad inputs.
+        ``method`` not in :data:`SENSITIVITY_METHODS`, ``mode`` other than ``"phugoid"``/``"short_period"``
+        (``"short_period"`` with a closed form), ``per_second`` without the scales, and as :func:`exact` for
+        bad inputs.
     """
-    if method != "exact":
-        raise ValueError(f'method = {method!r}: expected "exact"')
-    arrays = _DERIVATIVES_EXACT.arrays("sensitivities", inputs)
-    g, st = _phugoid.sensitivities(arrays, mode, check_threads(threads))
+    if method not in SENSITIVITY_METHODS:
+        raise ValueError(f"method = {method!r}: expected one of {', '.join(SENSITIVITY_METHODS)}")
+    form = _DERIVATIVES_EXACT if method == "exact" else _DERIVATIVES
+    arrays = form.arrays("sensitivities", inputs)
+    g, st = _phugoid.sensitivities(arrays, method, mode, bool(per_second), check_threads(threads))
     return (g, _out(st)) if return_status else g
 
 
@@ -478,7 +492,7 @@ def plot(
 for _function, _form in (
     (eigenvalues, _DERIVATIVES),
     (exact, _DERIVATIVES_EXACT),
-    (sensitivities, _DERIVATIVES_EXACT),
+    (sensitivities, _DERIVATIVES),
     (eigenvalues_dimensional, _DIMENSIONAL),
     (exact_dimensional, _DIMENSIONAL),
     (derivatives, _DIMENSIONAL),

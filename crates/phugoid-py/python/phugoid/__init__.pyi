@@ -29,6 +29,7 @@ METHODS: tuple[str, ...]
 EQUATIONS: dict[str, str]
 DERIVATIVE_KEYS: tuple[str, ...]
 SENSITIVITY_NAMES: tuple[str, ...]
+SENSITIVITY_METHODS: tuple[str, ...]
 
 _In = npt.ArrayLike
 _Out = tuple[npt.NDArray[np.complex128], npt.NDArray[np.complex128]] | tuple[
@@ -105,6 +106,7 @@ def sensitivities(
     rz_alpha: _In,
     rm_alpha: _In,
     rm_q: _In,
+    cd_over_cl: _In | None = None,
     airspeed: _In | None = None,
     chord: _In | None = None,
     rx_u: _In | None = None,
@@ -116,6 +118,7 @@ def sensitivities(
     rm_alpha_dot: _In | None = None,
     climb_angle: _In | None = None,
     mode: str = "phugoid",
+    per_second: bool = False,
     return_status: bool = False,
     threads: int | None = None,
 ) -> npt.NDArray[np.complex128] | tuple[npt.NDArray[np.complex128], Any]: ...

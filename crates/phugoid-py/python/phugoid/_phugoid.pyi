@@ -36,6 +36,8 @@ DIMENSIONAL_DERIVATIVE_NAMES: Final[list[str]]
 CONTROL_NAMES: Final[list[str]]
 #: The derivatives of ``sensitivities``' last axis: DERIVATIVE_NAMES, then EXTRA_NAMES.
 SENSITIVITY_NAMES: Final[list[str]]
+#: The methods ``sensitivities`` takes: "exact", then the closed forms with sensitivities.
+SENSITIVITY_METHODS: Final[list[str]]
 #: Points per parallel task.
 CHUNK: Final[int]
 
@@ -61,11 +63,14 @@ def exact(
 
 def sensitivities(
     inputs: dict[str, Float64Array],
+    method: str = "exact",
     mode: str = "phugoid",
+    per_second: bool = False,
     threads: int | None = None,
 ) -> tuple[Complex128Array, StatusArray]:
-    """The exact ``d lambda / d R`` of the phugoid (or ``mode="short_period"``), ``(..., 16)`` in the order of
-    SENSITIVITY_NAMES (NaN at a double root, status 2), and the status."""
+    """``d lambda / d R`` of the phugoid (or, exact only, ``mode="short_period"``) by ``method`` (one of
+    SENSITIVITY_METHODS), ``(..., 16)`` in the order of SENSITIVITY_NAMES (NaN at a double root or where the
+    method does not apply, status 2), per unit tau or with ``per_second`` in 1/s, and the status."""
 
 def buffer_pool(limit: int | None = None) -> tuple[int, int]:
     """Set (with ``limit``) and read the bytes of freed large outputs kept for reuse: ``(limit, held)``."""
