@@ -12,6 +12,12 @@ process beside it), with ``threads=1`` and ``threads=2``; the ratio is time(sens
 the issue's target being at most 3. Both calls return new arrays (the output buffer pool reuses the freed
 results' buffers after the first call). A spot check against central differences of ``phugoid.exact`` is
 printed with the figures.
+
+Beside them, in the same run: what the output's memory writes alone cost (``numpy.ndarray.fill`` of a
+buffer of the output's size, 256 bytes per point for the sixteen complex values and 112 for ``exact``'s
+eigenvalue and eigenvector, once into a buffer written before, as the pool's reused buffers are, and once
+into fresh memory), and ``sensitivities("phillips_full")`` (the closed form's sixteen derivatives on duals)
+against ``eigenvalues("phillips_full")``.
 """
 
 from __future__ import annotations
@@ -73,6 +79,14 @@ def spot_check(d: dict[str, np.ndarray], g: np.ndarray, k: int = 200) -> float:
     return float(np.nanmax(np.abs(g[:k, j] - fd) / np.abs(fd)))
 
 
+def memory_writes(n: int, bytes_per_point: int, repeats: int) -> tuple[float, float]:
+    """ns per point to fill ``bytes_per_point`` per point: into a buffer written before, and fresh."""
+    buf = np.zeros(n * bytes_per_point // 8)
+    (t_reused, _), _ = best(lambda: buf.fill(1.0), repeats)
+    (t_fresh, _), _ = best(lambda: np.empty(n * bytes_per_point // 8).fill(1.0), repeats)
+    return t_reused / n * 1e9, t_fresh / n * 1e9
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", nargs="+", type=float, default=[1e6])
@@ -95,6 +109,15 @@ def main() -> None:
                 )
             print(f"check: d lambda/d rm_q vs central differences, max rel. diff. {spot_check(d, g):.1e}")
             del g
+            for label, size in (("sensitivities", 256), ("exact", 112)):
+                reused, fresh = memory_writes(n, size, args.repeats)
+                print(f"memory writes alone, {size} B/pt ({label}'s output), 1 thread: {reused:7.1f} ns/pt into a "
+                      f"written buffer, {fresh:7.1f} ns/pt into fresh memory")
+            d["cd_over_cl"] = np.full(n, 0.050 / 0.393)
+            t_ev, _ = best(lambda: phugoid.eigenvalues("phillips_full", **d, threads=1), args.repeats)
+            t_pf, _ = best(lambda: phugoid.sensitivities("phillips_full", **d, threads=1), args.repeats)
+            print(f"phillips_full, threads=1: eigenvalues {t_ev[0] / n * 1e9:7.1f} ns/pt; sensitivities "
+                  f"{t_pf[0] / n * 1e9:7.1f} ns/pt")
 
 
 if __name__ == "__main__":
