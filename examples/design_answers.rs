@@ -62,9 +62,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     full.extra.cl_alpha_dot = 1.7;
     full.extra.climb_angle = Radians(5f64.to_radians());
     let s = sensitivities(&CaseSpec::Dimensional(full))?;
-    println!("full model, 5 deg climb:");
+    println!("full model, 5 deg climb (beside it what phillips_full, Eq. 34 for the full model, predicts):");
+    let full_form = s.approximation(Method::PhillipsFull);
     for (key, elasticity) in s.phugoid.ranked_by_damping(3) {
-        println!("  +10% {key}: zeta {:+.2}%", 10.0 * elasticity);
+        let predicted = full_form.and_then(|p| p.damping_ratio_elasticity(key));
+        println!(
+            "  +10% {key}: zeta {:+.2}% (phillips_full {:+.2}%)",
+            10.0 * elasticity,
+            10.0 * predicted.unwrap_or(f64::NAN)
+        );
     }
     for key in ["cm_alpha_dot", "climb_angle"] {
         if let Some(Sensitivity::Bounded(d)) = s.phugoid.get(key) {
