@@ -135,3 +135,74 @@ fn every_instruction_set_gives_the_baseline_bits() {
         assert_eq!(compared, 16);
     }
 }
+
+/// The exact sensitivities (both modes, the gradient over lane groups and the points it leaves to the
+/// scalar rule) give the baseline's bits under every instruction set.
+#[test]
+fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
+    use crate::sensitivity::GRADIENT_LEN;
+    let n = 1_003;
+    let points = airplanes(n);
+    let columns: Vec<Vec<f64>> = (0..8)
+        .map(|j| points.iter().map(|p| p[j]).collect())
+        .collect();
+    let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
+    let run = || -> Vec<u64> {
+        let mut bufs = [(); 2].map(|_| {
+            (
+                vec![0.0; n],
+                vec![0.0; n],
+                vec![0u8; n],
+                vec![Complex64::default(); GRADIENT_LEN * n],
+            )
+        });
+        let [(pr, pi, ps, pg), (sr, si, ss, sg)] = &mut bufs;
+        exact_sensitivities(
+            &cols,
+            SensitivityOutput {
+                mode: ModeOutput {
+                    re: pr,
+                    im: pi,
+                    status: ps,
+                    vector: None,
+                },
+                gradient: Some(pg),
+            },
+            Some(SensitivityOutput {
+                mode: ModeOutput {
+                    re: sr,
+                    im: si,
+                    status: ss,
+                    vector: None,
+                },
+                gradient: Some(sg),
+            }),
+            &BatchOptions::default(),
+        )
+        .unwrap();
+        let mut bits = Vec::new();
+        for (re, im, st, g) in &bufs {
+            bits.extend(re.iter().chain(im).map(|x| x.to_bits()));
+            bits.extend(st.iter().map(|&s| u64::from(s)));
+            bits.extend(g.iter().flat_map(|z| [z.re.to_bits(), z.im.to_bits()]));
+        }
+        bits
+    };
+    let baseline = simd::forced(Isa::Baseline, run);
+    // Finite gradients at most points, NaN at the invalid ones.
+    let g0 = &baseline[3 * n..3 * n + 2 * GRADIENT_LEN * n];
+    assert!(
+        g0.iter()
+            .filter(|&&b| f64::from_bits(b).is_finite())
+            .count()
+            > GRADIENT_LEN * n
+    );
+    for isa in [Isa::Avx2, Isa::Avx512] {
+        if isa.available() {
+            let other = simd::forced(isa, run);
+            if let Some(k) = (0..baseline.len()).find(|&k| baseline[k] != other[k]) {
+                panic!("{isa:?} differs from the baseline at word {k}");
+            }
+        }
+    }
+}
