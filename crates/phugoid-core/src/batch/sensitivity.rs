@@ -23,7 +23,7 @@ use crate::sensitivity::eigen::{gradient_lanes, C};
 use crate::sensitivity::{
     eigenvalue_gradient, is_double_root, pair, DOUBLE_ROOT_TOLERANCE, GRADIENT_LEN,
 };
-use crate::simd::{self, BlockWriter, Compiled, Lanes, Real};
+use crate::simd::{self, Compiled, Lanes, Real};
 use crate::status::Status;
 use crate::PerTau;
 use num_complex::Complex64;
@@ -93,10 +93,6 @@ pub fn exact_sensitivities(
         sp.check(n, "short_period")?;
     }
     let chunk = options.chunk_size.max(1);
-    // A gradient output larger than the caches is written with streaming stores (the vector rule).
-    let stream = options
-        .vector_stores
-        .streams_bytes(n.saturating_mul(GRADIENT_LEN * std::mem::size_of::<Complex64>()));
     let sp_chunks: Vec<Option<SensitivityOutput>> = match short_period {
         Some(sp) => sp.split(chunk).into_iter().map(Some).collect(),
         None => std::iter::repeat_with(|| None)
@@ -115,9 +111,9 @@ pub fn exact_sensitivities(
         let sub = cols.range(start, end);
         // Without the full model's columns the chunk is Eq. (1)'s, read as it is (as the exact batch).
         let mut stats = if sub.is_full() {
-            chunk_of(&FullChunk::new(&sub), &sub, &mut ph, sp.as_mut(), stream)
+            chunk_of(&FullChunk::new(&sub), &sub, &mut ph, sp.as_mut())
         } else {
-            chunk_of(&sub, &sub, &mut ph, sp.as_mut(), stream)
+            chunk_of(&sub, &sub, &mut ph, sp.as_mut())
         };
         stats.by_status = [0; 5];
         for st in ph.mode.status.iter() {
@@ -134,7 +130,6 @@ fn chunk_of<S: Source>(
     cols: &DerivativeColumns,
     ph: &mut SensitivityOutput,
     mut sp: Option<&mut SensitivityOutput>,
-    stream: bool,
 ) -> BatchStats {
     let how = VectorWrite {
         stream: false,
@@ -146,35 +141,32 @@ fn chunk_of<S: Source>(
         sp.as_deref_mut().map(|s| &mut s.mode),
         how,
     );
-    gradient_pass(src, cols, ph, |r| r.phugoid, stream);
+    gradient_pass(src, cols, ph, |r| r.phugoid);
     if let Some(sp) = sp {
-        gradient_pass(src, cols, sp, |r| r.short_period, stream);
+        gradient_pass(src, cols, sp, |r| r.short_period);
     }
     stats
 }
 
 /// The gradients of one mode over lane groups, compiled for the best instruction set the processor has
-/// ([`simd::best`]), in whole point-major blocks (with streaming stores if `stream`); the lanes the group
-/// cannot answer, and the remainder, by [`point`].
+/// ([`simd::best`]); the lanes the group cannot answer, and the remainder, by [`point`].
 fn gradient_pass<S: Source>(
     src: &S,
     cols: &DerivativeColumns,
     out: &mut SensitivityOutput,
     pick: fn(ExactRoots) -> Roots,
-    stream: bool,
 ) {
     struct Pass<'a, 'b, 'c, S> {
         src: &'a S,
         cols: &'a DerivativeColumns<'b>,
         out: &'a mut SensitivityOutput<'c>,
         pick: fn(ExactRoots) -> Roots,
-        stream: bool,
     }
     impl<S: Source> Compiled for Pass<'_, '_, '_, S> {
         type Out = ();
         #[inline(always)]
         fn run(self) {
-            gradient_pass_inline(self.src, self.cols, self.out, self.pick, self.stream)
+            gradient_pass_inline(self.src, self.cols, self.out, self.pick)
         }
     }
     if out.gradient.is_some() {
@@ -183,7 +175,6 @@ fn gradient_pass<S: Source>(
             cols,
             out,
             pick,
-            stream,
         })
     }
 }
@@ -196,7 +187,6 @@ fn gradient_pass_inline<S: Source>(
     cols: &DerivativeColumns,
     out: &mut SensitivityOutput,
     pick: fn(ExactRoots) -> Roots,
-    stream: bool,
 ) {
     let n = out.mode.re.len();
     let full = n - n % LANES;
@@ -207,7 +197,6 @@ fn gradient_pass_inline<S: Source>(
     let mut rest = Vec::new();
     if let Some(g) = out.gradient.as_deref_mut() {
         let flat: &mut [f64] = bytemuck::cast_slice_mut(g);
-        let mut written = BlockWriter::new(&mut flat[..2 * GRADIENT_LEN * full], stream);
         for i0 in (0..full).step_by(LANES) {
             let x: S::In<Lanes<LANES>> = src.input(&At(i0));
             let re = Lanes::<LANES>::load(&out.mode.re[i0..]);
@@ -215,21 +204,19 @@ fn gradient_pass_inline<S: Source>(
             let (grad, simple) = gradient_lanes(&x, C { re, im });
             let away = (far * (re * re + im * im)).lt(Lanes::splat(4.0) * im * im);
             let ok = Lanes::select(simple & away, Lanes::splat(1.0), Lanes::splat(0.0));
-            // Point-major, as the output is laid out (the lanes left to the scalar rule are overwritten
-            // after the pass).
-            let mut block = [0.0; 2 * GRADIENT_LEN * LANES];
             for l in 0..LANES {
-                for k in 0..GRADIENT_LEN {
-                    block[2 * GRADIENT_LEN * l + 2 * k] = grad[k].re.0[l];
-                    block[2 * GRADIENT_LEN * l + 2 * k + 1] = grad[k].im.0[l];
-                }
-                if ok.0[l] != 1.0 || out.mode.status[i0 + l] != oscillatory {
-                    rest.push(i0 + l);
+                let i = i0 + l;
+                if ok.0[l] == 1.0 && out.mode.status[i] == oscillatory {
+                    let dst = &mut flat[2 * GRADIENT_LEN * i..2 * GRADIENT_LEN * (i + 1)];
+                    for k in 0..GRADIENT_LEN {
+                        dst[2 * k] = grad[k].re.0[l];
+                        dst[2 * k + 1] = grad[k].im.0[l];
+                    }
+                } else {
+                    rest.push(i);
                 }
             }
-            written.push_block(&block);
         }
-        written.finish();
     }
     rest.extend(full..n);
     for i in rest {

@@ -137,7 +137,7 @@ fn every_instruction_set_gives_the_baseline_bits() {
 }
 
 /// The exact sensitivities (both modes, the gradient over lane groups and the points it leaves to the
-/// scalar rule) give the baseline's bits under every instruction set, with either store kind.
+/// scalar rule) give the baseline's bits under every instruction set.
 #[test]
 fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
     use crate::sensitivity::GRADIENT_LEN;
@@ -147,7 +147,7 @@ fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
         .map(|j| points.iter().map(|p| p[j]).collect())
         .collect();
     let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
-    let run = |stores: VectorStores| -> Vec<u64> {
+    let run = || -> Vec<u64> {
         let mut bufs = [(); 2].map(|_| {
             (
                 vec![0.0; n],
@@ -177,10 +177,7 @@ fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
                 },
                 gradient: Some(sg),
             }),
-            &BatchOptions {
-                vector_stores: stores,
-                ..BatchOptions::default()
-            },
+            &BatchOptions::default(),
         )
         .unwrap();
         let mut bits = Vec::new();
@@ -191,7 +188,7 @@ fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
         }
         bits
     };
-    let baseline = simd::forced(Isa::Baseline, || run(VectorStores::Cached));
+    let baseline = simd::forced(Isa::Baseline, run);
     // Finite gradients at most points, NaN at the invalid ones.
     let g0 = &baseline[3 * n..3 * n + 2 * GRADIENT_LEN * n];
     assert!(
@@ -200,13 +197,11 @@ fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
             .count()
             > GRADIENT_LEN * n
     );
-    for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
-        for stores in [VectorStores::Cached, VectorStores::Streaming] {
-            if isa.available() {
-                let other = simd::forced(isa, || run(stores));
-                if let Some(k) = (0..baseline.len()).find(|&k| baseline[k] != other[k]) {
-                    panic!("{isa:?} {stores:?} differs from the baseline at word {k}");
-                }
+    for isa in [Isa::Avx2, Isa::Avx512] {
+        if isa.available() {
+            let other = simd::forced(isa, run);
+            if let Some(k) = (0..baseline.len()).find(|&k| baseline[k] != other[k]) {
+                panic!("{isa:?} differs from the baseline at word {k}");
             }
         }
     }
