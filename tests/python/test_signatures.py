@@ -24,7 +24,7 @@ EXACT_INPUTS = [*_phugoid.DERIVATIVE_NAMES, "airspeed", "chord", *_phugoid.EXTRA
 FUNCTIONS = {
     "eigenvalues": DERIVATIVE_INPUTS,
     "exact": EXACT_INPUTS,
-    "sensitivities": EXACT_INPUTS,
+    "sensitivities": DERIVATIVE_INPUTS,
     "eigenvalues_dimensional": list(_phugoid.DIMENSIONAL_NAMES),
     "exact_dimensional": list(_phugoid.DIMENSIONAL_NAMES),
     "derivatives": list(_phugoid.DIMENSIONAL_NAMES),
