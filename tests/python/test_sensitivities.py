@@ -166,8 +166,8 @@ def test_broadcasts_and_marks_double_roots_and_bad_input() -> None:
     assert st in (phugoid.Status.OSCILLATORY, phugoid.Status.REAL) and np.all(np.isfinite(g))
     with pytest.raises(ValueError, match=r"rg"):
         phugoid.sensitivities(**{**PAPER, "rg": np.array([0.00278, -1.0])})
-    with pytest.raises(ValueError, match=r"method = 'phillips'"):
-        phugoid.sensitivities("phillips", **PAPER)
+    with pytest.raises(ValueError, match=r"method = 'bloy'"):
+        phugoid.sensitivities("bloy", **PAPER)
     with pytest.raises(ValueError, match=r'mode = "dutch_roll"'):
         phugoid.sensitivities(**PAPER, mode="dutch_roll")
 
