@@ -125,3 +125,53 @@ fn damping_split_of_the_full_model_is_phillips_full_s() {
         phugoid_core::damping::DampingSplit::level(d, &r, paper.cd_over_cl.unwrap())
     );
 }
+
+#[test]
+fn natural_frequency_of_a_full_model_case_is_phillips_full_s() {
+    // The undamped natural frequency an analysis reports is that of the approximation its ratios belong to:
+    // phillips_full's Eq. (33') for the full model, nearer the exact phugoid's sqrt(l1 l2) than Eq. (33)
+    // on the effective derivatives (the paper's approximation, which drops the new terms).
+    let (mut full_errors, mut paper_errors) = (Vec::new(), Vec::new());
+    for d in full_derivatives(23, 300) {
+        let model = phugoid_core::Model::from_full(&d);
+        let w = phugoid_core::analysis::natural_frequency(&model);
+        assert_eq!(w.per_tau, phillips_full::natural_frequency(&d).ok());
+        let labels = phugoid_core::analysis::equations(&model);
+        assert_eq!(labels.ratios, phugoid_core::analysis::FULL_RATIOS);
+        assert_eq!(labels.damping_form, "Eq. (34)");
+        assert!(labels.natural_frequency.contains("phillips_full"));
+        let (Some(w), Ok(e), Ok(w33)) = (
+            w.per_tau,
+            full_exact::solve(&d),
+            phillips::natural_frequency(&d.effective()),
+        ) else {
+            continue;
+        };
+        let exact = e.phugoid.roots.undamped_frequency();
+        full_errors.push((w - exact).abs() / exact);
+        paper_errors.push((w33 - exact).abs() / exact);
+    }
+    assert!(full_errors.len() > 150, "{}", full_errors.len());
+    let (full, paper) = (median(full_errors), median(paper_errors));
+    eprintln!("natural frequency against the exact phugoid's, median: Eq. (33') {full:e}, Eq. (33) {paper:e}");
+    assert!(full < 0.5 * paper, "Eq. (33') {full:e}, Eq. (33) {paper:e}");
+    // The paper's model keeps Eqs. (33) and (39).
+    let paper = phugoid_core::Model::paper();
+    let w = phugoid_core::analysis::natural_frequency(&paper);
+    assert_eq!(
+        w.per_tau,
+        phillips::natural_frequency(&paper.derivatives).ok()
+    );
+    assert_eq!(
+        w.per_second,
+        phugoid_core::damping::natural_frequency_per_second(
+            &paper.derivatives,
+            &paper.scales.unwrap()
+        )
+        .ok()
+        .map(|w| w.0)
+    );
+    let labels = phugoid_core::analysis::equations(&paper);
+    assert_eq!(labels.ratios, phugoid_core::analysis::PAPER_RATIOS);
+    assert_eq!(labels.natural_frequency, "Eqs. (33), (39)");
+}

@@ -296,7 +296,8 @@ pub fn text(analysis: &Analysis, source: &Source) -> String {
 
     // Ratios and damping split.
     let _ = writeln!(out);
-    let (ratio_equations, form) = phugoid_core::analysis::damping_equations(m);
+    let equations = phugoid_core::analysis::equations(m);
+    let (ratio_equations, form) = (equations.ratios, equations.split);
     match &analysis.ratios {
         Ok(r) => {
             let _ = writeln!(
@@ -309,6 +310,30 @@ pub fn text(analysis: &Analysis, source: &Source) -> String {
         }
         Err(why) => {
             let _ = writeln!(out, "Ratios ({ratio_equations})  n/a: {why}");
+        }
+    }
+    let natural = phugoid_core::analysis::natural_frequency(m);
+    let exact_wn = exact.roots.undamped_frequency();
+    match natural.per_tau {
+        Some(w) => {
+            let sec = natural
+                .per_second
+                .map_or(String::new(), |v| format!(", {} rad/s", sig(v, 4)));
+            let _ = writeln!(
+                out,
+                "Undamped natural frequency ({})  {} per tau{sec}  (exact: {} per tau)",
+                equations.natural_frequency,
+                sig(w, 4),
+                sig(exact_wn, 4)
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "Undamped natural frequency ({})  n/a: not real  (exact: {} per tau)",
+                equations.natural_frequency,
+                sig(exact_wn, 4)
+            );
         }
     }
     if let Ok(split) = &analysis.damping {

@@ -448,6 +448,16 @@ fn analyze_full_model_case_is_the_dimensional_matrix() {
         assert_eq!(r["model"], "full", "{file}");
         assert!(r["derivatives"]["rm_alpha_dot"].as_f64().unwrap() != 0.0);
         assert!(r["modes"]["phillips_full"]["neglects"].is_string());
+        // The natural frequency and the ratios are phillips_full's, labelled so, in the JSON and the text.
+        let label = "Eq. (33'), phillips_full";
+        assert_eq!(r["natural_frequency_equations"], label, "{file}");
+        assert_eq!(r["ratios_equations"], "Eqs. 35'-37', phillips_full");
+        assert_eq!(r["damping_form"], "Eq. (34)");
+        let text = String::from_utf8(phugoid(&["analyze", &path]).stdout).unwrap();
+        assert!(
+            text.contains(&format!("Undamped natural frequency ({label})")),
+            "{text}"
+        );
         let c = case_values(&path);
         let k = |n: &str| c.get(n).copied().unwrap_or(0.0);
         let (v0, g, gamma) = (k("airspeed"), k("gravity"), k("climb_angle"));
@@ -493,5 +503,10 @@ fn analyze_full_model_case_is_the_dimensional_matrix() {
                 / (want.0.powi(2) + want.1.powi(2)).sqrt();
             assert!(err < 1e-9, "{file}: {got:?} vs nalgebra {want:?} ({err:e})");
         }
+        // phillips_full's natural frequency in rad/s beside the dimensional matrix's phugoid |lambda|.
+        let wn = r["natural_frequency_per_s"].as_f64().unwrap();
+        let exact = (ev[0].0.powi(2) + ev[0].1.powi(2)).sqrt();
+        eprintln!("{file}: Eq. (33') {wn} rad/s, exact |lambda| {exact} rad/s");
+        assert!((wn - exact).abs() < 0.05 * exact, "{file}: {wn} vs {exact}");
     }
 }

@@ -111,16 +111,81 @@ pub fn damping_split(model: &Model) -> Result<(PhugoidRatios, DampingSplit<f64>)
     Ok((r, split))
 }
 
-/// Where [`damping_split`]'s numbers come from, for reports: the ratios' equations and the split's form.
-pub fn damping_equations(model: &Model) -> (&'static str, &'static str) {
+/// The equations behind an analysis's derived figures ([`damping_split`], [`natural_frequency`]), as
+/// reports label them: one rule for the JSON report, the text report and the sweep's help.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Equations {
+    /// The ratios R_s, R_d, R_p: [`PAPER_RATIOS`] or [`FULL_RATIOS`].
+    pub ratios: &'static str,
+    /// The damping split's form as a value (`"Eq. (38)"` or `"Eq. (34)"`).
+    pub damping_form: &'static str,
+    /// The damping split's form as a phrase, with whose ratios it is written in.
+    pub split: &'static str,
+    /// The undamped natural frequency ([`natural_frequency`]).
+    pub natural_frequency: &'static str,
+}
+
+/// The ratios' equations of the paper's model.
+pub const PAPER_RATIOS: &str = "Eqs. 35-37";
+/// The ratios' equations of the full model (`docs/phillips-full.md`).
+pub const FULL_RATIOS: &str = "Eqs. 35'-37', phillips_full";
+
+/// Where [`damping_split`]'s and [`natural_frequency`]'s numbers come from, for reports.
+pub fn equations(model: &Model) -> Equations {
     if model.full().kind() == ModelKind::Full {
-        (
-            "Eqs. 35'-37', phillips_full",
-            "Eq. (34) form, phillips_full",
-        )
+        Equations {
+            ratios: FULL_RATIOS,
+            damping_form: "Eq. (34)",
+            split: "Eq. (34) form, phillips_full",
+            natural_frequency: "Eq. (33'), phillips_full",
+        }
     } else if model.cd_over_cl.is_some() {
-        ("Eqs. 35-37", "Eq. (38) form")
+        Equations {
+            ratios: PAPER_RATIOS,
+            damping_form: "Eq. (38)",
+            split: "Eq. (38) form",
+            natural_frequency: "Eqs. (33), (39)",
+        }
     } else {
-        ("Eqs. 35-37", "Eq. (34) form")
+        Equations {
+            ratios: PAPER_RATIOS,
+            damping_form: "Eq. (34)",
+            split: "Eq. (34) form",
+            natural_frequency: "Eqs. (33), (39)",
+        }
     }
+}
+
+/// The phugoid's undamped natural frequency of the approximation whose ratios [`damping_split`] gives,
+/// per unit tau and in rad/s (where the scales are known), each where it is real. For the paper's model
+/// Eq. (33), `sqrt(R_g R_z,alpha)`, and Eq. (39) in rad/s as the paper writes it, `(2 V0 / cbar) R_g
+/// sqrt(2 R_s)`; for the full model `phillips_full`'s Eq. (33') ([`phillips_full::natural_frequency`]),
+/// in rad/s times `2 V0 / cbar` (Eq. 39's level-flight `R_z = -2 R_g` does not hold in a climb or with
+/// C_L,u).
+pub fn natural_frequency(model: &Model) -> NaturalFrequency {
+    let full = model.full();
+    if full.kind() == ModelKind::Full {
+        let w = phillips_full::natural_frequency(&full).ok();
+        return NaturalFrequency {
+            per_tau: w,
+            per_second: w.zip(model.scales).map(|(w, s)| s.rate_per_second(w).0),
+        };
+    }
+    let d = &model.derivatives;
+    NaturalFrequency {
+        per_tau: crate::approx::phillips::natural_frequency(d).ok(),
+        per_second: model
+            .scales
+            .and_then(|s| crate::damping::natural_frequency_per_second(d, &s).ok())
+            .map(|w| w.0),
+    }
+}
+
+/// [`natural_frequency`]'s values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NaturalFrequency {
+    /// Per unit tau, where real.
+    pub per_tau: Option<f64>,
+    /// In rad/s, where real and the scales are known.
+    pub per_second: Option<f64>,
 }

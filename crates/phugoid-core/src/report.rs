@@ -5,8 +5,6 @@
 //! Complex numbers are `[re, im]`; per-tau values are dimensionless (tau = 2 V0 t / cbar, Eq. 3), the
 //! `*_s` / `*_per_s` values are in seconds and 1/s and present only when the reference scales are known.
 
-use crate::approx::phillips;
-use crate::damping::natural_frequency_per_second;
 use crate::handling::{self, Category, Class, Criteria, HandlingQualities, ModeMeasures};
 use crate::import::Provenance;
 use crate::longitudinal::{FullDerivatives, ModelKind};
@@ -289,11 +287,19 @@ pub struct Report {
     pub short_period: ModeReport,
     /// Why each absent method does not apply, by name.
     pub not_applicable: BTreeMap<&'static str, String>,
-    /// Eq. (33): the dimensionless undamped natural frequency `sqrt(R_g R_z,alpha)`, where real.
+    /// The dimensionless undamped natural frequency of the approximation the ratios belong to, where
+    /// real: Eq. (33) `sqrt(R_g R_z,alpha)`, or for the full model `phillips_full`'s Eq. (33')
+    /// ([`crate::analysis::natural_frequency`]).
     pub natural_frequency: Option<f64>,
-    /// Eq. (39): the undamped natural frequency in rad/s, where real and the scales are known.
+    /// The same in rad/s (Eq. 39; the full model: Eq. 33' times `2 V0 / cbar`), where real and the scales
+    /// are known.
     pub natural_frequency_per_s: Option<f64>,
-    /// Which form the damping split takes: `"Eq. (38)"` with C_D/C_L, `"Eq. (34)"` without.
+    /// The equations of `natural_frequency`: `"Eqs. (33), (39)"` or `"Eq. (33'), phillips_full"`.
+    pub natural_frequency_equations: &'static str,
+    /// The equations of `ratios`: `"Eqs. 35-37"` or `"Eqs. 35'-37', phillips_full"`.
+    pub ratios_equations: &'static str,
+    /// Which form the damping split takes: `"Eq. (38)"` (the paper's model with C_D/C_L), `"Eq. (34)"`
+    /// otherwise (the full model always: its split is `phillips_full`'s).
     pub damping_form: &'static str,
     /// All six eigenvalues of Eq. (1) per unit tau: two rigid-body zeros, the phugoid pair, the short-period
     /// pair.
@@ -339,7 +345,8 @@ impl Report {
             }
         }
         let d = &m.derivatives;
-        let effective = m.effective().derivatives;
+        let equations = crate::analysis::equations(m);
+        let natural = crate::analysis::natural_frequency(m);
         Self {
             case: case.map(str::to_owned),
             model: m.kind().name(),
@@ -372,18 +379,11 @@ impl Report {
             modes: Modes(modes),
             short_period: ModeReport::new(analysis, Method::Exact, &analysis.exact.short_period),
             not_applicable,
-            // Eq. (33) of the effective derivatives, as the paper's approximations see them.
-            natural_frequency: phillips::natural_frequency(&effective).ok(),
-            natural_frequency_per_s: m.scales.and_then(|s| {
-                natural_frequency_per_second(&effective, &s)
-                    .ok()
-                    .map(|w| w.0)
-            }),
-            damping_form: if m.cd_over_cl.is_some() {
-                "Eq. (38)"
-            } else {
-                "Eq. (34)"
-            },
+            natural_frequency: natural.per_tau,
+            natural_frequency_per_s: natural.per_second,
+            natural_frequency_equations: equations.natural_frequency,
+            ratios_equations: equations.ratios,
+            damping_form: equations.damping_form,
             eigenvalues: analysis
                 .exact
                 .eigenvalues

@@ -62,8 +62,8 @@ from the drag polar where the case has a polar and no C_L) and reduced by Eq. (4
 point_cd_alpha, point_n_alpha (dimensional cases: what the point resolved to); for each method <m>_re, <m>_im (upper-half-plane \
 phugoid eigenvalue per unit tau; empty when the pair is real or the method does not apply), <m>_dominant_re, \
 <m>_oscillatory, <m>_divergent, <m>_damping_ratio, <m>_period_s (when V0 and cbar are known); the exact pair's \
-real roots when not oscillatory; the ratios Rs, Rd, Rp (Eqs. 35-37; a full-model case: phillips_full's Eqs. 35'-37'); the damping split per tau and per second \
-(Eqs. 40, 42, 47); with V0 and cbar, the MIL-F-8785C levels (1-4, 4 worse than Level 3) \
+real roots when not oscillatory; the ratios Rs, Rd, Rp ({paper_ratios}; a full-model point: {full_ratios}); the damping split per tau and per second \
+(Eqs. 40, 42, 47, in the form of those ratios); with V0 and cbar, the MIL-F-8785C levels (1-4, 4 worse than Level 3) \
 exact_phugoid_level and exact_short_period_level for --category (or the case file's [condition] category), \
 exact_short_period_level_A/_B/_C without one; and <m>_status ({statuses}). CSV starts with '#' lines: the \
 case, each axis with what it holds fixed, and every column's unit (pandas: read_csv(..., comment='#')). \
@@ -71,7 +71,9 @@ case, each axis with what it holds fixed, and every column's unit (pandas: read_
 booleans for the flags, <m>_status as a dictionary-encoded string; the '#' lines in the key-value metadata \
 (phugoid.header, phugoid.units, phugoid.columns); pandas: read_parquet(FILE). -o FILE.jsonl writes JSON \
 lines. The exact phugoid is followed by continuity along the last axis.\n",
-        statuses = statuses.join(", ")
+        statuses = statuses.join(", "),
+        paper_ratios = phugoid_core::analysis::PAPER_RATIOS,
+        full_ratios = phugoid_core::analysis::FULL_RATIOS,
     ));
     s
 }

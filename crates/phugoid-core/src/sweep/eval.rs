@@ -194,19 +194,20 @@ impl Layout {
         out.push(col(
             "stability_ratio".into(),
             "-",
-            "phugoid stability ratio R_s, Eq. (35)".into(),
+            "phugoid stability ratio R_s, Eq. (35) (a full-model point: Eq. (35'), phillips_full)"
+                .into(),
             real,
         ));
         out.push(col(
             "pitch_damping_ratio".into(),
             "-",
-            "phugoid pitch-damping ratio R_d, Eq. (36)".into(),
+            "phugoid pitch-damping ratio R_d, Eq. (36) (a full-model point: Eq. (36'), phillips_full)".into(),
             real,
         ));
         out.push(col(
             "phase_divergence_ratio".into(),
             "-",
-            "phugoid phase-divergence ratio R_p, Eq. (37)".into(),
+            "phugoid phase-divergence ratio R_p, Eq. (37) (a full-model point: Eq. (37'), phillips_full)".into(),
             real,
         ));
         let split = ["drag", "pitch", "phase", "total"];

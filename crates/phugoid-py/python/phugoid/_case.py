@@ -214,17 +214,21 @@ class Analysis:
     approximations: dict[str, Mode]
     #: Why the other methods do not apply, by method name.
     not_applicable: dict[str, str]
-    #: Eqs. (35)-(37), or None where ``R_M,alpha - R_z,alpha R_M,q = 0``.
+    #: Eqs. (35)-(37) (a full-model case: ``phillips_full``'s Eqs. 35'-37'), or None where
+    #: ``R_M,alpha - R_z,alpha R_M,q = 0``.
     ratios: Ratios | None
-    #: Eq. (33): dimensionless undamped natural frequency ``sqrt(R_g R_za)``, or None.
+    #: Eq. (33): dimensionless undamped natural frequency ``sqrt(R_g R_za)`` (a full-model case:
+    #: ``phillips_full``'s Eq. 33'), or None; ``to_dict()["natural_frequency_equations"]`` names it.
     natural_frequency: float | None
-    #: Eq. (39): ``sqrt(2) (g / V0) sqrt(R_s)`` in rad/s, or None.
+    #: Eq. (39): ``sqrt(2) (g / V0) sqrt(R_s)`` in rad/s (a full-model case: Eq. 33' times ``2 V0 / cbar``),
+    #: or None.
     natural_frequency_per_s: float | None
     #: Damping split per unit tau, or None.
     damping: DampingSplit | None
     #: Damping split in 1/s (Eqs. 40, 42, 47), or None without scales.
     damping_per_s: DampingSplit | None
-    #: ``"Eq. (38)"`` or ``"Eq. (34)"``: which form the damping split uses.
+    #: ``"Eq. (38)"`` or ``"Eq. (34)"``: which form the damping split uses (a full-model case: ``"Eq. (34)"``,
+    #: with ``phillips_full``'s ratios).
     damping_form: str
     _raw: dict[str, Any] = field(default_factory=dict, compare=False)
     #: Makes the HTML report of the analysed case (``_phugoid.report_html`` with its arguments bound).
@@ -328,8 +332,9 @@ class Analysis:
         keyword arguments). ``derivatives``, ``cd_over_cl``, ``scales`` (``airspeed_m_s``, ``chord_m``),
         ``ratios``, ``damping_per_s`` (when the scales are known), ``damping_per_tau``, ``modes`` keyed by
         method (a method that does not apply is absent; ``not_applicable`` says why), ``short_period``,
-        ``natural_frequency`` (Eq. 33), ``natural_frequency_per_s`` (Eq. 39), ``damping_form``,
-        ``eigenvalues`` (all six, ``[re, im]``)."""
+        ``natural_frequency`` (Eq. 33), ``natural_frequency_per_s`` (Eq. 39), ``natural_frequency_equations``
+        and ``ratios_equations`` (which equations those are: a full-model case's are ``phillips_full``'s),
+        ``damping_form``, ``eigenvalues`` (all six, ``[re, im]``)."""
         return copy.deepcopy(self._raw)
 
     def __repr__(self) -> str:
