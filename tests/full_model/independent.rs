@@ -111,3 +111,40 @@ fn quartic_is_the_characteristic_polynomial_of_the_block() {
     }
     eprintln!("worst relative difference of the closed-form quartic: {worst:e}");
 }
+
+#[test]
+fn climb_term_through_m_wdot_is_kept_and_the_check_sees_it() {
+    // In a climb the w-dot of the pitching moment brings gravity into the q row: M_wdot (-m g sin gamma0)
+    // theta / (m - Z_wdot), the only entry of the dimensional matrix's (q, theta) place. The full model
+    // keeps it (it matches the matrix with it), and the comparison above would see it dropped (the
+    // phugoid moves far beyond that comparison's tolerance).
+    let (mut checked, mut moved) = (0, Vec::new());
+    for a in full_airplanes(31, 600) {
+        if a.extra.climb_angle.0.abs() < 5f64.to_radians() {
+            continue;
+        }
+        let d = phugoid_core::longitudinal::reduce::from_case(&a.case, &a.extra).unwrap();
+        let Ok(sol) = full_exact::solve(&d) else {
+            continue;
+        };
+        let dm = dimensional_matrix(&a);
+        assert!(dm[(2, 3)] != 0.0);
+        let mut dropped = dm;
+        dropped[(2, 3)] = 0.0;
+        let with: Vec<Complex64> = dm.complex_eigenvalues().iter().copied().collect();
+        let without: Vec<Complex64> = dropped.complex_eigenvalues().iter().copied().collect();
+        let z = dynamic_roots_per_second(&sol, &a.case)[0];
+        let floor = 100.0 * f64::EPSILON * dm.norm();
+        assert!(nearest(z, &with) < 1e-9 * z.norm() + floor, "{d:?}");
+        moved.push(nearest(z, &without) / z.norm());
+        checked += 1;
+    }
+    assert!(checked > 100, "{checked}");
+    moved.sort_by(f64::total_cmp);
+    let median = moved[moved.len() / 2];
+    eprintln!(
+        "phugoid moved by dropping M_wdot g sin(gamma0) theta, |gamma0| >= 5 deg: median {median:e}, least {:e}",
+        moved[0]
+    );
+    assert!(median > 1e-6, "{median:e}");
+}
