@@ -4,9 +4,9 @@
 use super::DerivativeColumns;
 use crate::exact::point::Point;
 use crate::exact::structured::{Extras, FullInput, KernelInput, VectorInput};
-use crate::longitudinal::derivatives::{plus, sin_cos};
+use crate::longitudinal::derivatives::{plus, sin_cos, sin_cos_lanes};
 use crate::longitudinal::FullDerivatives;
-use crate::simd::{Lanes, Real, VectorGroup};
+use crate::simd::{self, Compiled, Lanes, Real, VectorGroup};
 use crate::Derivatives;
 
 /// How one value of a column is read for a lane group or a point.
@@ -101,40 +101,62 @@ pub(super) struct FullChunk<'a> {
 impl<'a> FullChunk<'a> {
     /// Column by column (no per-point structs): R_x, R_z, R_M plus their speed parts where given
     /// ([`FullDerivatives::effective`]'s `plus`), the climb's sine and cosine where a climb column is given
-    /// ([`FullDerivatives::climb_sin_cos`]'s [`sin_cos`]), absent columns as constants.
+    /// ([`FullDerivatives::climb_sin_cos`]'s [`sin_cos`], lane-wise by [`sin_cos_lanes`]), absent columns as
+    /// constants; compiled for the best instruction set the processor has.
     pub(super) fn new(cols: &DerivativeColumns<'a>) -> Self {
-        use std::borrow::Cow;
-        let n = cols.len();
-        let base = cols.columns();
-        let constant = |v: f64| Cow::Owned(vec![v; n]);
-        // EXTRA_NAMES order: rx_u, rz_u, rm_u, rx_q, rz_q, rz_alpha_dot, rm_alpha_dot, climb_angle.
-        let with_speed_part = |j: usize| -> Cow<'a, [f64]> {
-            match cols.extras[j] {
-                None => Cow::Borrowed(base[j]),
-                Some(e) => Cow::Owned(base[j].iter().zip(e).map(|(&a, &b)| plus(a, b)).collect()),
+        struct Prepare<'b, 'a>(&'b DerivativeColumns<'a>);
+        impl<'a> Compiled for Prepare<'_, 'a> {
+            type Out = FullChunk<'a>;
+            #[inline(always)]
+            fn run(self) -> FullChunk<'a> {
+                prepare(self.0)
             }
-        };
-        let x = std::array::from_fn(|j| match j {
-            0..=2 => with_speed_part(j),
-            _ => Cow::Borrowed(base[j]),
-        });
-        let extra = |k: usize| cols.extras[k].map_or_else(|| constant(0.0), Cow::Borrowed);
-        let (sin, cos) = match cols.extras[7] {
-            None => (constant(0.0), constant(1.0)),
-            Some(g) => {
-                let mut sin = Vec::with_capacity(n);
-                let mut cos = Vec::with_capacity(n);
-                for &g in g {
-                    let (s, c) = sin_cos(g);
-                    sin.push(s);
-                    cos.push(c);
-                }
-                (Cow::Owned(sin), Cow::Owned(cos))
-            }
-        };
-        let e = [extra(3), extra(4), extra(5), extra(6), sin, cos];
-        Self { cols: *cols, x, e }
+        }
+        simd::best(Prepare(cols))
     }
+}
+
+/// Lanes of [`sin_cos_lanes`] in [`prepare`].
+const CLIMB_LANES: usize = 8;
+
+/// [`FullChunk::new`]'s body.
+#[inline(always)]
+fn prepare<'a>(cols: &DerivativeColumns<'a>) -> FullChunk<'a> {
+    use std::borrow::Cow;
+    let n = cols.len();
+    let base = cols.columns();
+    let constant = |v: f64| Cow::Owned(vec![v; n]);
+    // EXTRA_NAMES order: rx_u, rz_u, rm_u, rx_q, rz_q, rz_alpha_dot, rm_alpha_dot, climb_angle.
+    let with_speed_part = |j: usize| -> Cow<'a, [f64]> {
+        match cols.extras[j] {
+            None => Cow::Borrowed(base[j]),
+            Some(e) => Cow::Owned(base[j].iter().zip(e).map(|(&a, &b)| plus(a, b)).collect()),
+        }
+    };
+    let x = std::array::from_fn(|j| match j {
+        0..=2 => with_speed_part(j),
+        _ => Cow::Borrowed(base[j]),
+    });
+    let extra = |k: usize| cols.extras[k].map_or_else(|| constant(0.0), Cow::Borrowed);
+    let (sin, cos) = match cols.extras[7] {
+        None => (constant(0.0), constant(1.0)),
+        Some(g) => {
+            let mut sin = vec![0.0; n];
+            let mut cos = vec![0.0; n];
+            let lanes = n - n % CLIMB_LANES;
+            for i in (0..lanes).step_by(CLIMB_LANES) {
+                let (s, c) = sin_cos_lanes(Lanes::<CLIMB_LANES>::load(&g[i..]));
+                sin[i..i + CLIMB_LANES].copy_from_slice(&s.0);
+                cos[i..i + CLIMB_LANES].copy_from_slice(&c.0);
+            }
+            for i in lanes..n {
+                (sin[i], cos[i]) = sin_cos(g[i]);
+            }
+            (Cow::Owned(sin), Cow::Owned(cos))
+        }
+    };
+    let e = [extra(3), extra(4), extra(5), extra(6), sin, cos];
+    FullChunk { cols: *cols, x, e }
 }
 
 impl Source for FullChunk<'_> {

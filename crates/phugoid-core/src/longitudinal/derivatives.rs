@@ -26,6 +26,7 @@
 //! `C_x,u = V0 dC_x/dV`. All are dimensionless; `climb_angle` is gamma0 in radians, positive climbing.
 
 use crate::error::{finite, InputError};
+use crate::simd::{Lanes, Real};
 use crate::Derivatives;
 
 /// Which model a set of derivatives is: the paper's Eq. (1), or the full model.
@@ -202,40 +203,68 @@ pub(crate) fn singular_mass_matrix(field: &str, value: f64) -> InputError {
 /// full-model columns.
 #[inline]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    // (-1)^k / (2k+1)! and (-1)^k / (2k)!, through x^17 and x^18 (17! and 18! are exact in f64).
-    const SIN: [f64; 9] = [
-        1.0,
-        -1.0 / 6.0,
-        1.0 / 120.0,
-        -1.0 / 5040.0,
-        1.0 / 362880.0,
-        -1.0 / 39916800.0,
-        1.0 / 6227020800.0,
-        -1.0 / 1307674368000.0,
-        1.0 / 355687428096000.0,
-    ];
-    const COS: [f64; 10] = [
-        1.0,
-        -1.0 / 2.0,
-        1.0 / 24.0,
-        -1.0 / 720.0,
-        1.0 / 40320.0,
-        -1.0 / 3628800.0,
-        1.0 / 479001600.0,
-        -1.0 / 87178291200.0,
-        1.0 / 20922789888000.0,
-        -1.0 / 6402373705728000.0,
-    ];
     if x == 0.0 {
         return (0.0, 1.0);
     }
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
         let x2 = x * x;
-        let horner = |c: &[f64]| c.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
-        (x * horner(&SIN), horner(&COS))
+        (x * horner(&SIN, x2), horner(&COS, x2))
     } else {
         x.sin_cos()
     }
+}
+
+/// (-1)^k / (2k+1)!, through x^17 (17! is exact in f64).
+const SIN: [f64; 9] = [
+    1.0,
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5040.0,
+    1.0 / 362880.0,
+    -1.0 / 39916800.0,
+    1.0 / 6227020800.0,
+    -1.0 / 1307674368000.0,
+    1.0 / 355687428096000.0,
+];
+
+/// (-1)^k / (2k)!, through x^18 (18! is exact in f64).
+const COS: [f64; 10] = [
+    1.0,
+    -1.0 / 2.0,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40320.0,
+    -1.0 / 3628800.0,
+    1.0 / 479001600.0,
+    -1.0 / 87178291200.0,
+    1.0 / 20922789888000.0,
+    -1.0 / 6402373705728000.0,
+];
+
+/// `sum c[k] x2^k` by Horner, highest power first (the one order [`sin_cos`] and [`sin_cos_lanes`] share).
+#[inline(always)]
+fn horner<T: Real>(c: &[f64], x2: T) -> T {
+    c.iter()
+        .rev()
+        .fold(T::splat(0.0), |acc, &k| acc * x2 + T::splat(k))
+}
+
+/// [`sin_cos`] of `L` angles side by side, bit for bit: the polynomials in every lane (vectorized by the
+/// compiler), `(0, 1)` where an angle is zero, and the library's `sin_cos` in a lane beyond `pi/4` (or not
+/// finite), one by one.
+#[inline(always)]
+pub(crate) fn sin_cos_lanes<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+    let x2 = x * x;
+    let zero = Lanes::splat(0.0);
+    let sin = Lanes::select(x.ne(zero), x * horner(&SIN, x2), zero);
+    let cos = horner(&COS, x2);
+    let (mut sin, mut cos) = (sin.0, cos.0);
+    for l in 0..L {
+        if !(x.0[l].abs() <= std::f64::consts::FRAC_PI_4) {
+            (sin[l], cos[l]) = x.0[l].sin_cos();
+        }
+    }
+    (Lanes(sin), Lanes(cos))
 }
 
 /// `a + b`, and `a` itself where `b` is zero.
@@ -265,5 +294,42 @@ mod tests {
         assert!(worst <= 4.0 * f64::EPSILON, "{worst:e}");
         assert_eq!(super::sin_cos(0.0), (0.0, 1.0));
         assert_eq!(super::sin_cos(1.5), 1.5f64.sin_cos());
+    }
+
+    #[test]
+    fn sin_cos_lanes_is_sin_cos_bit_for_bit() {
+        use crate::simd::Lanes;
+        let q = std::f64::consts::FRAC_PI_4;
+        let mut x: Vec<f64> = (-4000..=4000).map(|i| i as f64 * 2.7e-4).collect();
+        x.extend([
+            0.0,
+            -0.0,
+            q,
+            -q,
+            f64::from_bits(q.to_bits() + 1),
+            -f64::from_bits(q.to_bits() + 1),
+            1e-300,
+            -5e-324,
+            3.0,
+            -1e6,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ]);
+        while x.len() % 8 != 0 {
+            x.push(0.1);
+        }
+        for g in x.chunks_exact(8) {
+            let (s, c) = super::sin_cos_lanes(Lanes::<8>::load(g));
+            for l in 0..8 {
+                let (s0, c0) = super::sin_cos(g[l]);
+                assert_eq!(
+                    (s.0[l].to_bits(), c.0[l].to_bits()),
+                    (s0.to_bits(), c0.to_bits()),
+                    "{}",
+                    g[l]
+                );
+            }
+        }
     }
 }

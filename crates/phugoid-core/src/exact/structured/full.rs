@@ -125,7 +125,10 @@ pub(crate) fn full_quartic_lanes<T: Real>(f: &FullInput<T>) -> [T; 4] {
     let c1 = plus(c1, rxq * (rza * rm - rz * rma));
     let c1 = plus(c1, rg * (cos * rmad * rz + sin * (rma - rmad * rx)));
     let c0 = rg * plus(cos * (rz * rma - rm * rza), sin * (rm * rxa - rma * rx));
-    [c3 / m, c2 / m, c1 / m, c0 / m]
+    // One division per point: `1 / m` is 1 exactly where R_z,alphadot is zero, so Eq. (1)'s coefficients
+    // stay bit for bit.
+    let inv_m = one / m;
+    [c3 * inv_m, c2 * inv_m, c1 * inv_m, c0 * inv_m]
 }
 
 /// What the closed-form eigenvector needs of a point (module documentation of [`super::vector`]).
