@@ -260,7 +260,9 @@ pub(crate) fn sin_cos_lanes<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>)
     let cos = horner(&COS, x2);
     let (mut sin, mut cos) = (sin.0, cos.0);
     for l in 0..L {
-        if !(x.0[l].abs() <= std::f64::consts::FRAC_PI_4) {
+        // Not `>`: a NaN lane takes the library's answer too, as in `sin_cos`.
+        let polynomial = x.0[l].abs() <= std::f64::consts::FRAC_PI_4;
+        if !polynomial {
             (sin[l], cos[l]) = x.0[l].sin_cos();
         }
     }
@@ -316,18 +318,17 @@ mod tests {
             f64::INFINITY,
             f64::NEG_INFINITY,
         ]);
-        while x.len() % 8 != 0 {
+        while !x.len().is_multiple_of(8) {
             x.push(0.1);
         }
         for g in x.chunks_exact(8) {
             let (s, c) = super::sin_cos_lanes(Lanes::<8>::load(g));
-            for l in 0..8 {
-                let (s0, c0) = super::sin_cos(g[l]);
+            for (l, &x) in g.iter().enumerate() {
+                let (s0, c0) = super::sin_cos(x);
                 assert_eq!(
                     (s.0[l].to_bits(), c.0[l].to_bits()),
                     (s0.to_bits(), c0.to_bits()),
-                    "{}",
-                    g[l]
+                    "{x}"
                 );
             }
         }
