@@ -182,7 +182,17 @@ impl Source for FullChunk<'_> {
     fn input<T: Real, F: Fetch<T>>(&self, f: &F) -> FullInput<T> {
         let e = &self.e;
         FullInput {
-            x: std::array::from_fn(|j| f.fetch(&self.x[j])),
+            // Written out for the reason of Eq. (1)'s `input` above.
+            x: [
+                f.fetch(&self.x[0]),
+                f.fetch(&self.x[1]),
+                f.fetch(&self.x[2]),
+                f.fetch(&self.x[3]),
+                f.fetch(&self.x[4]),
+                f.fetch(&self.x[5]),
+                f.fetch(&self.x[6]),
+                f.fetch(&self.x[7]),
+            ],
             e: Extras {
                 rx_q: f.fetch(&e[0]),
                 rz_q: f.fetch(&e[1]),
