@@ -1,13 +1,15 @@
 """The CLI's Parquet tables read by pyarrow and polars: ``phugoid sweep -o FILE.parquet`` and
 ``phugoid response -o FILE.parquet`` have the CSV output's columns with their types (float64, bool, the status
-as a string), the same values bit for bit (nulls where the CSV cell is empty) and the CSV's ``#`` lines and
-units in the file's key-value metadata.
+as a dictionary-encoded string, from the Arrow schema the CLI writes under ``ARROW:schema``), the same values
+bit for bit (nulls where the CSV cell is empty) and the CSV's ``#`` lines and units in the file's key-value
+metadata.
 
 Uses the CLI binary (``conftest.phugoid_cli``); ``scripts/test-all`` builds it and requires it.
 """
 
 from __future__ import annotations
 
+import base64
 import json
 import os
 import runpy
@@ -81,6 +83,19 @@ def assert_metadata(csv_path: Path, table: pa.Table) -> None:
     assert [c["name"] for c in columns] == table.column_names
 
 
+def assert_arrow_schema(path: Path, table: pa.Table) -> None:
+    """The ``ARROW:schema`` entry is an Arrow IPC schema message that pyarrow's own IPC reader parses, with the
+    table's fields (names, types, all nullable) and the file's other key-value entries as its metadata;
+    pyarrow hides the entry itself from the schema's metadata."""
+    md = pq.read_metadata(path).metadata
+    raw = base64.b64decode(md[b"ARROW:schema"], validate=True)
+    schema = pa.ipc.read_schema(pa.py_buffer(raw))
+    assert schema.names == table.column_names
+    assert all(f.nullable for f in schema)
+    assert schema.remove_metadata().equals(table.schema.remove_metadata())
+    assert schema.metadata == table.schema.metadata == {k: v for k, v in md.items() if k != b"ARROW:schema"}
+
+
 def test_a_sweep_as_parquet_has_typed_columns_equal_to_the_csv(tmp_path: Path) -> None:
     csv_path, pq_path = both(SWEEP, tmp_path)
     frame = read_csv(csv_path)
@@ -92,7 +107,7 @@ def test_a_sweep_as_parquet_has_typed_columns_equal_to_the_csv(tmp_path: Path) -
         t = table.schema.field(name).type
         column = table.column(name)
         if name.endswith("_status"):
-            assert pa.types.is_string(t) or (pa.types.is_dictionary(t) and pa.types.is_string(t.value_type)), t
+            assert t == pa.dictionary(pa.int32(), pa.string()), t
             assert column.to_pylist() == list(frame[name])
             kinds[name] = "status"
         elif pa.types.is_boolean(t):
@@ -110,13 +125,14 @@ def test_a_sweep_as_parquet_has_typed_columns_equal_to_the_csv(tmp_path: Path) -
     assert table.column("exact_re").null_count > 0
     assert "not_applicable" in table.column("phillips_quadratic_status").to_pylist()
     assert_metadata(csv_path, table)
+    assert_arrow_schema(pq_path, table)
 
-    # polars reads the same file with the same types and values.
+    # polars reads the same file with the same types and values, the statuses as categories.
     df = pl.read_parquet(pq_path)
     assert df.columns == table.column_names
     assert df.schema["exact_re"] == pl.Float64
     assert df.schema["exact_oscillatory"] == pl.Boolean
-    assert df.schema["exact_status"] in (pl.Utf8, pl.Categorical)
+    assert df.schema["exact_status"] == pl.Categorical
     for name in table.column_names:
         assert df[name].to_list() == table.column(name).to_pylist(), name
 
@@ -135,6 +151,7 @@ def test_a_response_as_parquet_is_the_csv_bit_for_bit(tmp_path: Path) -> None:
         assert pa.types.is_float64(table.schema.field(name).type), name
         assert_floats_equal(frame[name], table.column(name).to_numpy(zero_copy_only=False), name)
     assert_metadata(csv_path, table)
+    assert_arrow_schema(pq_path, table)
     df = pl.read_parquet(pq_path)
     assert all(t == pl.Float64 for t in df.schema.values())
     assert np.array_equal(df["t_s"].to_numpy(), table.column("t_s").to_numpy())
@@ -195,4 +212,5 @@ def test_batch_reads_a_pyarrow_table_and_writes_parquet_like_its_csv(tmp_path: P
     again = read_csv(tmp_path / "c.csv")
     for name in results:
         assert list(again[name]) == list(expected[name]), name
+    assert_arrow_schema(tmp_path / "b.parquet", got)
     assert pl.read_parquet(tmp_path / "b.parquet").schema["id"] == pl.Int64

@@ -10,7 +10,9 @@
 //!
 //! The file's key-value metadata holds what a CSV table's `#` lines say: [`HEADER_KEY`] (the header
 //! lines, one per line of text), [`UNITS_KEY`] (a JSON object, column name to unit) and [`COLUMNS_KEY`]
-//! (a JSON array of `{name, unit, description}`, the JSON-lines header's `columns`).
+//! (a JSON array of `{name, unit, description}`, the JSON-lines header's `columns`), and the columns'
+//! Arrow types under [`arrow_schema::ARROW_SCHEMA_KEY`] ([`arrow_schema`]), so that Arrow readers read a
+//! status column as a dictionary-encoded string.
 //!
 //! [`write::TableWriter`] writes one row group per chunk as the chunks arrive (memory bounded by a chunk),
 //! into a temporary file renamed over the target at the end; [`read::TableReader`] reads the column names
@@ -25,6 +27,7 @@
 //! A row group's columns are encoded in parallel into memory, then appended in order. The measured build
 //! time and file sizes are in `benches/README.md`.
 
+pub mod arrow_schema;
 pub mod read;
 pub mod write;
 
@@ -93,8 +96,10 @@ impl Field {
 /// The cells of one column in one chunk, in the column's [`Kind`].
 #[derive(Debug, Clone, Copy)]
 pub enum Cells<'a> {
-    /// Real values; NaN is null.
+    /// Real values; NaN is null (the core's "no value").
     Real(&'a [f64]),
+    /// Real values with their nulls (a carried-through input column): `None` is null, a NaN stays NaN.
+    Nullable(&'a [Option<f64>]),
     /// Flags as the core stores them: NaN null, `0.0` false, anything else true.
     Flag(&'a [f64]),
     /// Integers; `None` is null.
@@ -118,6 +123,7 @@ impl<'a> Cells<'a> {
     pub fn len(&self) -> usize {
         match self {
             Cells::Real(v) | Cells::Flag(v) => v.len(),
+            Cells::Nullable(v) => v.len(),
             Cells::Integer(v) => v.len(),
             Cells::Status(v) => v.len(),
             Cells::Text(v) => v.len(),
@@ -132,7 +138,7 @@ impl<'a> Cells<'a> {
     /// The kind of column these cells fill.
     pub fn kind(&self) -> Kind {
         match self {
-            Cells::Real(_) => Kind::Real,
+            Cells::Real(_) | Cells::Nullable(_) => Kind::Real,
             Cells::Flag(_) => Kind::Flag,
             Cells::Integer(_) => Kind::Integer,
             Cells::Status(_) => Kind::Status,

@@ -2,7 +2,7 @@
 //! target, renamed over it by [`TableWriter::finish`]. Dropped before that (an error, a panic), the
 //! temporary file is removed and the target is untouched; Ctrl-C removes it too ([`PendingFile`]).
 
-use super::{Cells, Field, Kind, COLUMNS_KEY, HEADER_KEY, UNITS_KEY};
+use super::{arrow_schema, Cells, Field, Kind, COLUMNS_KEY, HEADER_KEY, UNITS_KEY};
 use crate::output::PendingFile;
 use crate::UserError;
 use bytes::Bytes;
@@ -48,7 +48,7 @@ fn schema_field(f: &Field) -> parquet::errors::Result<Type> {
     builder.with_repetition(Repetition::OPTIONAL).build()
 }
 
-/// The key-value metadata: header lines, units, column descriptions.
+/// The key-value metadata: header lines, units, column descriptions, the Arrow schema.
 fn key_values(fields: &[Field], header: &[String]) -> Result<Vec<KeyValue>, UserError> {
     let units: serde_json::Map<String, serde_json::Value> = fields
         .iter()
@@ -58,11 +58,21 @@ fn key_values(fields: &[Field], header: &[String]) -> Result<Vec<KeyValue>, User
         .iter()
         .map(|f| serde_json::json!({"name": f.name, "unit": f.unit, "description": f.description}))
         .collect();
-    Ok(vec![
-        KeyValue::new(HEADER_KEY.to_string(), header.join("\n")),
-        KeyValue::new(UNITS_KEY.to_string(), serde_json::to_string(&units)?),
-        KeyValue::new(COLUMNS_KEY.to_string(), serde_json::to_string(&columns)?),
-    ])
+    let entries = [
+        (HEADER_KEY, header.join("\n")),
+        (UNITS_KEY, serde_json::to_string(&units)?),
+        (COLUMNS_KEY, serde_json::to_string(&columns)?),
+    ];
+    let pairs: Vec<(&str, &str)> = entries.iter().map(|(k, v)| (*k, v.as_str())).collect();
+    let arrow = arrow_schema::encoded(fields, &pairs);
+    Ok(entries
+        .iter()
+        .map(|(k, v)| KeyValue::new(k.to_string(), v.clone()))
+        .chain([KeyValue::new(
+            arrow_schema::ARROW_SCHEMA_KEY.to_string(),
+            arrow,
+        )])
+        .collect())
 }
 
 impl TableWriter {
@@ -198,6 +208,13 @@ fn encode(
         let mut writer = get_column_writer(descr, props, pages);
         let mut def: Vec<i16> = Vec::with_capacity(cells.len());
         match (cells, &mut writer) {
+            (Cells::Real(v), ColumnWriter::DoubleColumnWriter(w))
+                if !v.iter().any(|x| x.is_nan()) =>
+            {
+                // No null: the values as they are, without a copy.
+                def.resize(v.len(), 1);
+                w.write_batch(v, Some(&def), None)?;
+            }
             (Cells::Real(v), ColumnWriter::DoubleColumnWriter(w)) => {
                 let mut values = Vec::with_capacity(v.len());
                 for &x in *v {
@@ -207,6 +224,11 @@ fn encode(
                         values.push(x);
                     }
                 }
+                w.write_batch(&values, Some(&def), None)?;
+            }
+            (Cells::Nullable(v), ColumnWriter::DoubleColumnWriter(w)) => {
+                let values: Vec<f64> = v.iter().flatten().copied().collect();
+                def.extend(v.iter().map(|x| i16::from(x.is_some())));
                 w.write_batch(&values, Some(&def), None)?;
             }
             (Cells::Flag(v), ColumnWriter::BoolColumnWriter(w)) => {
@@ -226,10 +248,11 @@ fn encode(
                 w.write_batch(&values, Some(&def), None)?;
             }
             (Cells::Status(v), ColumnWriter::ByteArrayColumnWriter(w)) => {
-                // One buffer per name, shared by every cell that holds it.
+                // The names' static bytes: a cell's copy is a pointer, without the reference
+                // counting of a shared buffer.
                 let names: Vec<ByteArray> = Status::ALL
                     .iter()
-                    .map(|s| ByteArray::from(s.name()))
+                    .map(|s| ByteArray::from(Bytes::from_static(s.name().as_bytes())))
                     .collect();
                 def.resize(v.len(), 1);
                 let values: Vec<ByteArray> = v
