@@ -6,7 +6,7 @@ mod common;
 
 use common::{ok, phugoid_in, read_commented_csv};
 use phugoid_cli::parquet::{TableReader, Values, COLUMNS_KEY, HEADER_KEY, UNITS_KEY};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Every cell of a Parquet table, row by row, as the CSV writer prints it, and the column kinds.
@@ -78,28 +78,41 @@ fn assert_same_header(csv: &Path, parquet: &Path) {
     assert_eq!(columns.len(), r.names().len());
 }
 
-const SWEEP: [&str; 16] = [
+/// Run `args` in `dir` twice, `-o STEM.csv` and `-o STEM.parquet`, and check the two tables agree cell by
+/// cell ([`assert_same_table`]) and the CSV's `#` lines are the Parquet metadata ([`assert_same_header`]).
+/// Returns the column names, their kinds in the Parquet file, and its path.
+fn csv_and_parquet(
+    dir: &Path,
+    args: &[&str],
+    stem: &str,
+) -> (Vec<String>, Vec<&'static str>, PathBuf) {
+    let names = [format!("{stem}.csv"), format!("{stem}.parquet")];
+    for name in &names {
+        let mut run = args.to_vec();
+        run.extend(["-o", name]);
+        ok(&phugoid_in(dir, &run));
+    }
+    let (csv, parquet) = (dir.join(&names[0]), dir.join(&names[1]));
+    let (head, kinds) = assert_same_table(&csv, &parquet);
+    assert_same_header(&csv, &parquet);
+    (head, kinds, parquet)
+}
+
+const SWEEP: [&str; 18] = [
     "sweep", "--param", "cm_alpha", "--from", "-0.8", "--to", "0.05", "--steps", "9", "--param",
-    "airspeed", "--from", "20", "--to", "80", "--steps",
+    "airspeed", "--from", "20", "--to", "80", "--steps", "7", "-q",
 ];
 
 #[test]
 fn a_sweep_as_parquet_is_the_csv_bit_for_bit_with_its_header_in_the_metadata() {
     let dir = tempfile::tempdir().unwrap();
-    let mut csv_args = SWEEP.to_vec();
-    csv_args.extend(["7", "-o", "s.csv", "-q"]);
-    ok(&phugoid_in(dir.path(), &csv_args));
-    let mut pq_args = SWEEP.to_vec();
-    pq_args.extend(["7", "-o", "s.parquet", "-q"]);
-    ok(&phugoid_in(dir.path(), &pq_args));
-    let (head, kinds) = assert_same_table(&dir.path().join("s.csv"), &dir.path().join("s.parquet"));
-    assert_same_header(&dir.path().join("s.csv"), &dir.path().join("s.parquet"));
+    let (head, kinds, parquet) = csv_and_parquet(dir.path(), &SWEEP, "s");
     let kind = |name: &str| kinds[head.iter().position(|h| h == name).unwrap()];
     assert_eq!(kind("exact_re"), "real");
     assert_eq!(kind("exact_oscillatory"), "flag");
     assert_eq!(kind("classic_status"), "text");
     // The grid reaches statically unstable points: nulls (empty CSV cells) are exercised.
-    let (_, rows, _) = cells(&dir.path().join("s.parquet"));
+    let (_, rows, _) = cells(&parquet);
     let col = head
         .iter()
         .position(|h| h == "phillips_quadratic_status")
@@ -112,73 +125,54 @@ fn a_sweep_as_parquet_is_the_csv_bit_for_bit_with_its_header_in_the_metadata() {
     assert!(rows.iter().any(|r| r[col].is_empty()) && rows.iter().any(|r| !r[col].is_empty()));
     // `--format parquet` says the same as the extension.
     let mut flag_args = SWEEP.to_vec();
-    flag_args.extend(["7", "-o", "s.bin", "--format", "parquet", "-q"]);
+    flag_args.extend(["-o", "s.bin", "--format", "parquet"]);
     ok(&phugoid_in(dir.path(), &flag_args));
     assert_eq!(
         std::fs::read(dir.path().join("s.bin")).unwrap(),
-        std::fs::read(dir.path().join("s.parquet")).unwrap()
+        std::fs::read(&parquet).unwrap()
     );
 }
 
 #[test]
 fn a_sweep_longer_than_a_chunk_is_several_row_groups_with_the_same_cells() {
     let dir = tempfile::tempdir().unwrap();
-    let args = |out: &'static str| {
-        [
-            "sweep",
-            "--param",
-            "cm_alpha",
-            "--from",
-            "-1",
-            "--to",
-            "-0.2",
-            "--steps",
-            "257",
-            "--param",
-            "cm_q",
-            "--from",
-            "-20",
-            "--to",
-            "-5",
-            "--steps",
-            "256",
-            "--methods",
-            "exact",
-            "-o",
-            out,
-            "-q",
-        ]
-    };
-    ok(&phugoid_in(dir.path(), &args("g.csv")));
-    ok(&phugoid_in(dir.path(), &args("g.parquet")));
-    let r = TableReader::open(&dir.path().join("g.parquet")).unwrap();
+    let args = [
+        "sweep",
+        "--param",
+        "cm_alpha",
+        "--from",
+        "-1",
+        "--to",
+        "-0.2",
+        "--steps",
+        "257",
+        "--param",
+        "cm_q",
+        "--from",
+        "-20",
+        "--to",
+        "-5",
+        "--steps",
+        "256",
+        "--methods",
+        "exact",
+        "-q",
+    ];
+    let (_, _, parquet) = csv_and_parquet(dir.path(), &args, "g");
+    let r = TableReader::open(&parquet).unwrap();
     assert!(r.row_groups() >= 2, "{} row groups", r.row_groups());
     assert_eq!(r.rows(), 257 * 256);
-    assert_same_table(&dir.path().join("g.csv"), &dir.path().join("g.parquet"));
 }
 
 #[test]
 fn a_response_as_parquet_is_the_csv_bit_for_bit() {
     let dir = tempfile::tempdir().unwrap();
-    let args = |out: &'static str| {
-        [
-            "response",
-            "--samples",
-            "301",
-            "--initial",
-            "q=0.01",
-            "-o",
-            out,
-        ]
-    };
-    ok(&phugoid_in(dir.path(), &args("r.csv")));
-    ok(&phugoid_in(dir.path(), &args("r.parquet")));
-    let (head, kinds) = assert_same_table(&dir.path().join("r.csv"), &dir.path().join("r.parquet"));
+    let args = ["response", "--samples", "301", "--initial", "q=0.01"];
+    let (head, kinds, _) = csv_and_parquet(dir.path(), &args, "r");
     assert!(
         head.len() > 7 && kinds.iter().all(|k| *k == "real"),
         "{kinds:?}"
     );
-    assert_same_header(&dir.path().join("r.csv"), &dir.path().join("r.parquet"));
 }
 
 #[test]
@@ -447,5 +441,82 @@ fn a_bad_row_of_a_parquet_table_is_named_by_row_and_nothing_is_written() {
     assert_eq!(out.status.code(), Some(2));
     assert!(
         String::from_utf8_lossy(&out.stderr).contains("bad.parquet: not a readable Parquet file")
+    );
+}
+
+/// The paper's derivatives as Parquet columns of `rows` equal rows, plus `extra` columns, through the
+/// CLI's writer.
+fn write_paper_table(path: &Path, rows: usize, drop: &str, extra: &[(&str, Vec<Option<f64>>)]) {
+    use phugoid_cli::parquet::{Cells, Field, Kind, TableWriter};
+    let paper = [
+        ("rx", -0.00071),
+        ("rz", -0.00556),
+        ("rm", 0.0),
+        ("rg", 0.00278),
+        ("rx_alpha", 0.0003),
+        ("rz_alpha", -0.03151),
+        ("rm_alpha", -0.0022),
+        ("rm_q", -0.03212),
+    ];
+    let mut columns: Vec<(&str, Vec<Option<f64>>)> = paper
+        .iter()
+        .filter(|(n, _)| *n != drop)
+        .map(|&(n, v)| (n, vec![Some(v); rows]))
+        .collect();
+    columns.extend(extra.iter().cloned());
+    let fields: Vec<Field> = columns
+        .iter()
+        .map(|(n, _)| Field::new(*n, Kind::Real, "", ""))
+        .collect();
+    let mut w = TableWriter::create(path, &fields, &[]).unwrap();
+    w.write(
+        &columns
+            .iter()
+            .map(|(_, c)| Cells::Nullable(c))
+            .collect::<Vec<_>>(),
+    )
+    .unwrap();
+    w.finish().unwrap();
+}
+
+#[test]
+fn a_parquet_tables_header_errors_name_its_schema_and_a_nan_input_cell_stays_nan() {
+    let dir = tempfile::tempdir().unwrap();
+    // A missing case column: the message names the file's schema, not a CSV line.
+    write_paper_table(&dir.path().join("short.parquet"), 2, "rm_q", &[]);
+    let out = phugoid_in(dir.path(), &["batch", "short.parquet", "-o", "o.parquet"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("short.parquet: schema: column \"rm_q\""),
+        "{err}"
+    );
+    assert!(!err.contains("line"), "{err}");
+    // A carried-through float column keeps its NaN, its null and its number, in Parquet and in CSV.
+    let w = vec![Some(f64::NAN), None, Some(1.5)];
+    write_paper_table(&dir.path().join("t.parquet"), 3, "", &[("w", w)]);
+    ok(&phugoid_in(
+        dir.path(),
+        &["batch", "t.parquet", "-o", "o.parquet", "-q"],
+    ));
+    let r = TableReader::open(&dir.path().join("o.parquet")).unwrap();
+    let col = r.names().iter().position(|n| n == "w").unwrap();
+    match &r.row_group(0).unwrap()[col] {
+        Values::Real(v) => {
+            assert!(v[0].is_some_and(f64::is_nan), "{v:?}");
+            assert_eq!(v[1..], [None, Some(1.5)]);
+        }
+        other => panic!("w read as {other:?}"),
+    }
+    ok(&phugoid_in(
+        dir.path(),
+        &["batch", "t.parquet", "-o", "o.csv", "-q"],
+    ));
+    let (_, head, rows) =
+        read_commented_csv(&std::fs::read_to_string(dir.path().join("o.csv")).unwrap());
+    let col = head.iter().position(|n| n == "w").unwrap();
+    assert_eq!(
+        [&rows[0][col], &rows[1][col], &rows[2][col]],
+        ["NaN", "", "1.5"]
     );
 }

@@ -64,7 +64,7 @@ impl<R: Read> CsvSource<R> {
             .headers()
             .map_err(|e| UserError(format!("{file}: {e}")))?
             .clone();
-        let header = Header::new(head.iter(), file)?;
+        let header = Header::new(head.iter(), &format!("{file}: line 1"))?;
         Ok(Self {
             reader,
             header,

@@ -15,8 +15,9 @@ pub struct Header {
 }
 
 impl Header {
-    /// The header of a table whose first row (line 1 of `file`) names the columns `names`.
-    pub fn new<I, S>(names: I, file: &str) -> Result<Self, UserError>
+    /// The header of a table whose columns are named `names`; `place` says where they are named in
+    /// messages (`FILE: line 1` for a CSV file's first row, `FILE: schema` for a Parquet table's).
+    pub fn new<I, S>(names: I, place: &str) -> Result<Self, UserError>
     where
         I: IntoIterator<Item = S>,
         S: AsRef<str>,
@@ -28,7 +29,7 @@ impl Header {
         for (i, n) in names.iter().enumerate() {
             if names[..i].contains(n) {
                 return Err(UserError(format!(
-                    "{file}: line 1: column {n:?} appears twice: expected each column once"
+                    "{place}: column {n:?} appears twice: expected each column once"
                 )));
             }
         }
@@ -42,14 +43,14 @@ impl Header {
         }
         if slots.iter().all(Option::is_none) {
             return Err(UserError(format!(
-                "{file}: line 1: no case columns in header {names:?}: expected the derivative names (rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q) or the dimensional names of a case file (mass, wing_area, chord, iyy, airspeed, density, cl, cd, ...)"
+                "{place}: no case columns among {names:?}: expected the derivative names (rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q) or the dimensional names of a case file (mass, wing_area, chord, iyy, airspeed, density, cl, cd, ...)"
             )));
         }
         match probe.to_spec() {
             Err(e @ CaseError::Missing(_)) => {
                 if let Some(key) = e.missing_key() {
                     return Err(UserError(format!(
-                        "{file}: line 1: column {:?} ({}) is missing: expected {}",
+                        "{place}: column {:?} ({}) is missing: expected {}",
                         key.name,
                         key.field(),
                         key.expected
@@ -58,7 +59,7 @@ impl Header {
             }
             Err(CaseError::MissingTable(table)) => {
                 return Err(UserError(format!(
-                    "{file}: line 1: no column of [{table}] ({}): expected the columns a dimensional case needs",
+                    "{place}: no column of [{table}] ({}): expected the columns a dimensional case needs",
                     table.key_names().join(", ")
                 )));
             }

@@ -26,7 +26,7 @@ impl ParquetSource {
     /// Open `path` (`file` names it in messages) and check its columns as a CSV header is checked.
     pub fn open(path: &Path, file: &str) -> Result<Self, UserError> {
         let table = TableReader::open(path)?;
-        let header = Header::new(table.names(), file)?;
+        let header = Header::new(table.names(), &format!("{file}: schema"))?;
         let bytes = std::fs::metadata(path).map_or(0, |m| m.len());
         let rows = table.rows();
         Ok(Self {
@@ -203,8 +203,9 @@ impl Sink<CsvRows> for ParquetSink {
 
 /// An input column of a Parquet table as the writer takes it.
 enum Input<'a> {
-    /// Reals (NaN for null) or flags (1, 0, NaN).
-    Real(Vec<f64>),
+    /// Reals with their nulls (a NaN cell stays NaN).
+    Real(&'a [Option<f64>]),
+    /// Flags (1, 0, NaN for null).
     Flag(Vec<f64>),
     Integer(&'a [Option<i64>]),
     Text(Vec<&'a str>),
@@ -213,7 +214,7 @@ enum Input<'a> {
 impl<'a> Input<'a> {
     fn of(values: &'a Values) -> Self {
         match values {
-            Values::Real(v) => Input::Real(v.iter().map(|x| x.unwrap_or(f64::NAN)).collect()),
+            Values::Real(v) => Input::Real(v),
             Values::Flag(v) => Input::Flag(
                 v.iter()
                     .map(|x| x.map_or(f64::NAN, |b| if b { 1.0 } else { 0.0 }))
@@ -226,7 +227,7 @@ impl<'a> Input<'a> {
 
     fn cells(&self) -> Cells<'_> {
         match self {
-            Input::Real(v) => Cells::Real(v),
+            Input::Real(v) => Cells::Nullable(v),
             Input::Flag(v) => Cells::Flag(v),
             Input::Integer(v) => Cells::Integer(v),
             Input::Text(v) => Cells::Text(v),
