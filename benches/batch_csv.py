@@ -1,4 +1,5 @@
-"""`phugoid batch` CSV -> CSV: wall time and peak memory against pyarrow on the same files, in one run.
+"""`phugoid batch` CSV -> CSV and Parquet -> Parquet: wall time and peak memory against pyarrow on the same
+files, in one run.
 
 For each row count: a generated derivative table (a block of 4096 distinct seeded airplanes, repeated;
 names differ) is evaluated by the release binary (`phugoid batch IN -o OUT`), then pyarrow reads the same
@@ -6,7 +7,12 @@ input CSV and writes the program's own output table (read back beforehand, not t
 reading and writing these tables with Apache Arrow's C++ CSV reader and writer, which is the anchor. Peak
 memory is the largest `VmHWM` of `/proc/PID/status` seen while the process runs.
 
-    python3 benches/batch_csv.py [--rows 1e6,2e6] [--pyarrow-max-rows 2e6] [--repeat 2]
+With `--formats parquet`: the same table written as Parquet by pyarrow (`pyarrow.parquet.write_table`,
+pyarrow's defaults), `phugoid batch IN.parquet -o OUT.parquet`, against pyarrow reading the same input
+(`read_table`) and writing the program's own output table (read back beforehand, not timed) with the CLI's
+settings: Snappy, dictionary encoding only for the text column (`name`).
+
+    python3 benches/batch_csv.py [--rows 1e6,2e6] [--pyarrow-max-rows 2e6] [--repeat 2] [--formats csv,parquet]
         [--binary target/release/phugoid] [--dir target/batch-bench] [--limit-mb N]
 
 `--limit-mb N` runs the binary under an address-space limit (RLIMIT_AS) of N MiB: a run that would need more
@@ -81,13 +87,35 @@ def run_measured(argv, limit_mb=None):
     return wall, peak / 1024
 
 
-def pyarrow_time(inp, out_table, tmp):
+def pyarrow_time(fmt, inp, out_table, tmp):
     import pyarrow.csv as pc
+    import pyarrow.parquet as pq
 
     start = time.perf_counter()
-    pc.read_csv(inp)
-    pc.write_csv(out_table, tmp)
+    if fmt == "csv":
+        pc.read_csv(inp)
+        pc.write_csv(out_table, tmp)
+    else:
+        pq.read_table(inp)
+        text = [f.name for f in out_table.schema if f.type == "string"]
+        pq.write_table(out_table, tmp, compression="snappy", use_dictionary=text)
     return time.perf_counter() - start
+
+
+def read_output(fmt, path):
+    import pyarrow.csv as pc
+    import pyarrow.parquet as pq
+
+    return pc.read_csv(path) if fmt == "csv" else pq.read_table(path)
+
+
+def generate_parquet(path, csv_path):
+    import pyarrow.csv as pc
+    import pyarrow.parquet as pq
+
+    if not os.path.exists(path):
+        pq.write_table(pc.read_csv(csv_path), path + ".tmp")
+        os.replace(path + ".tmp", path)
 
 
 def main():
@@ -99,39 +127,45 @@ def main():
     ap.add_argument("--dir", default="target/batch-bench")
     ap.add_argument("--limit-mb", type=int, default=None)
     ap.add_argument("--keep", action="store_true", help="keep the generated files")
+    ap.add_argument("--formats", default="csv", help="comma-separated: csv (CSV -> CSV), parquet (Parquet -> Parquet)")
     a = ap.parse_args()
     os.makedirs(a.dir, exist_ok=True)
     pa_max = int(float(a.pyarrow_max_rows))
     print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} CPUs; best of {a.repeat}")
-    print("| rows | input | output | phugoid batch | peak RSS | pyarrow read + write | ratio |")
-    print("|---|---|---|---|---|---|---|")
+    print("| format | rows | input | output | phugoid batch | peak RSS | pyarrow read + write | ratio |")
+    print("|---|---|---|---|---|---|---|---|")
     for rows in [int(float(r)) for r in a.rows.split(",")]:
-        inp = os.path.join(a.dir, f"in-{rows}.csv")
-        out = os.path.join(a.dir, f"out-{rows}.csv")
-        generate(inp, rows)
-        runs = [run_measured([a.binary, "batch", inp, "-o", out], a.limit_mb) for _ in range(a.repeat)]
-        wall = min(w for w, _ in runs)
-        rss = max(r for _, r in runs)
-        mb = lambda p: os.path.getsize(p) / 1e6
-        pa_cell, ratio = "-", "-"
-        if rows <= pa_max:
-            import pyarrow.csv as pc
-
-            table = pc.read_csv(out)
-            tmp = os.path.join(a.dir, f"pyarrow-{rows}.csv")
-            t = min(pyarrow_time(inp, table, tmp) for _ in range(a.repeat))
-            del table
-            os.remove(tmp)
-            pa_cell, ratio = f"{t:.2f} s", f"{wall / t:.2f}"
-        print(
-            f"| {rows:.0e} | {mb(inp):.0f} MB | {mb(out):.0f} MB | {wall:.2f} s ({rows / wall / 1e3:.0f} k rows/s) "
-            f"| {rss:.0f} MiB | {pa_cell} | {ratio} |",
-            flush=True,
-        )
+        for fmt in a.formats.split(","):
+            csv_in = os.path.join(a.dir, f"in-{rows}.csv")
+            generate(csv_in, rows)
+            inp = csv_in
+            if fmt == "parquet":
+                inp = os.path.join(a.dir, f"in-{rows}.parquet")
+                generate_parquet(inp, csv_in)
+            out = os.path.join(a.dir, f"out-{rows}.{fmt}")
+            runs = [run_measured([a.binary, "batch", inp, "-o", out], a.limit_mb) for _ in range(a.repeat)]
+            wall = min(w for w, _ in runs)
+            rss = max(r for _, r in runs)
+            mb = lambda p: os.path.getsize(p) / 1e6
+            pa_cell, ratio = "-", "-"
+            if rows <= pa_max:
+                table = read_output(fmt, out)
+                tmp = os.path.join(a.dir, f"pyarrow-{rows}.{fmt}")
+                t = min(pyarrow_time(fmt, inp, table, tmp) for _ in range(a.repeat))
+                del table
+                os.remove(tmp)
+                pa_cell, ratio = f"{t:.2f} s", f"{wall / t:.2f}"
+            print(
+                f"| {fmt} | {rows:.0e} | {mb(inp):.0f} MB | {mb(out):.0f} MB | {wall:.2f} s ({rows / wall / 1e3:.0f} k rows/s) "
+                f"| {rss:.0f} MiB | {pa_cell} | {ratio} |",
+                flush=True,
+            )
+            if not a.keep:
+                os.remove(out)
+                if inp != csv_in:
+                    os.remove(inp)
         if not a.keep:
-            os.remove(out)
-            os.remove(inp)
-
+            os.remove(csv_in)
 
 if __name__ == "__main__":
     main()
