@@ -173,7 +173,10 @@ impl FullDerivatives {
     pub fn validate(&self) -> Result<(), InputError> {
         self.base.validate()?;
         for (name, value) in Self::EXTRA_NAMES.iter().zip(self.extras()) {
-            finite(&format!("derivatives.{name}"), value)?;
+            // The field's name is formatted only for the error (this runs for every valid point of a sweep).
+            if !value.is_finite() {
+                finite(&format!("derivatives.{name}"), value)?;
+            }
         }
         if self.mass_factor() == 0.0 {
             return Err(singular_mass_matrix(
