@@ -87,6 +87,27 @@ def memory_writes(n: int, bytes_per_point: int, repeats: int) -> tuple[float, fl
     return t_reused / n * 1e9, t_fresh / n * 1e9
 
 
+def same_state(f, state: str, repeats: int) -> float:
+    """Best wall time of ``f`` with the output buffer pool emptied first, so that no other function's
+    buffers are held: ``"reused"`` after one call (each later call reuses its own freed buffers),
+    ``"fresh"`` with the pool off (every call's outputs come from the allocator)."""
+    limit, _ = phugoid.buffer_pool()
+    phugoid.buffer_pool(0)
+    if state == "reused":
+        phugoid.buffer_pool(limit)
+        r = f()
+        del r
+    t_best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        r = f()
+        t_best = min(t_best, time.perf_counter() - t)
+        del r
+    phugoid.buffer_pool(0)
+    phugoid.buffer_pool(limit)
+    return t_best
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", nargs="+", type=float, default=[1e6])
@@ -107,6 +128,14 @@ def main() -> None:
                     f"sensitivities {t_se[0] / n * 1e9:7.1f} ns/pt wall {t_se[1] / n * 1e9:7.1f} CPU; "
                     f"ratio {t_se[0] / t_ex[0]:.2f} wall {t_se[1] / t_ex[1]:.2f} CPU"
                 )
+            # The same, with both functions' outputs in the same memory state (the rows above depend on which
+            # buffers the pool happens to hold from the other function's calls).
+            for state in ("reused", "fresh"):
+                for threads in (1, 2):
+                    t_ex = same_state(lambda: phugoid.exact(**d, threads=threads), state, args.repeats)
+                    t_se = same_state(lambda: phugoid.sensitivities(**d, threads=threads), state, args.repeats)
+                    print(f"{state} output memory, threads={threads}: exact {t_ex / n * 1e9:7.1f} ns/pt; "
+                          f"sensitivities {t_se / n * 1e9:7.1f} ns/pt; ratio {t_se / t_ex:.2f}")
             print(f"check: d lambda/d rm_q vs central differences, max rel. diff. {spot_check(d, g):.1e}")
             del g
             for label, size in (("sensitivities", 256), ("exact", 112)):
