@@ -7,6 +7,13 @@ use crate::simd::{self, Isa};
 use crate::status::Status;
 use num_complex::Complex64;
 
+/// The eight columns (Eq. (1)'s derivatives, in the order of `Derivatives::NAMES`) of `points`.
+fn columns_of(points: &[[f64; 8]]) -> Vec<Vec<f64>> {
+    (0..8)
+        .map(|j| points.iter().map(|p| p[j]).collect())
+        .collect()
+}
+
 /// Airplanes about the paper's (every derivative scaled in [1/2, 2], R_M in +-1e-4), deterministic, and
 /// a few the kernel declines or that are invalid.
 fn airplanes(n: usize) -> Vec<[f64; 8]> {
@@ -94,9 +101,7 @@ fn run(cols: &DerivativeColumns, stores: VectorStores, real_pairs: bool, both: b
 fn every_instruction_set_gives_the_baseline_bits() {
     let n = 1_003;
     let points = airplanes(n);
-    let columns: Vec<Vec<f64>> = (0..8)
-        .map(|j| points.iter().map(|p| p[j]).collect())
-        .collect();
+    let columns = columns_of(&points);
     let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
     let isas: Vec<Isa> = [Isa::Avx2, Isa::Avx512]
         .into_iter()
@@ -143,9 +148,7 @@ fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
     use crate::sensitivity::GRADIENT_LEN;
     let n = 1_003;
     let points = airplanes(n);
-    let columns: Vec<Vec<f64>> = (0..8)
-        .map(|j| points.iter().map(|p| p[j]).collect())
-        .collect();
+    let columns = columns_of(&points);
     let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
     let run = || -> Vec<u64> {
         let mut bufs = [(); 2].map(|_| {
