@@ -28,6 +28,7 @@
 //! time and file sizes are in `benches/README.md`.
 
 pub mod arrow_schema;
+mod guard;
 pub mod read;
 pub mod write;
 

@@ -109,6 +109,11 @@ impl TableReader {
     /// Open `path` and read its schema. A file that is not Parquet, a nested or repeated column, or a
     /// column of another type than numbers, booleans and strings is an error naming the file and column.
     pub fn open(path: &Path) -> Result<Self, UserError> {
+        super::guard::guarded(&path.display().to_string(), || Self::read_schema(path))
+    }
+
+    /// [`TableReader::open`]'s body.
+    fn read_schema(path: &Path) -> Result<Self, UserError> {
         let file_name = path.display().to_string();
         let file =
             File::open(path).map_err(|e| UserError(format!("cannot read {file_name}: {e}")))?;
@@ -196,6 +201,11 @@ impl TableReader {
 
     /// The cells of row group `index`, one [`Values`] per column in [`TableReader::names`]' order.
     pub fn row_group(&self, index: usize) -> Result<Vec<Values>, UserError> {
+        super::guard::guarded(&self.file, || self.read_group(index))
+    }
+
+    /// [`TableReader::row_group`]'s body.
+    fn read_group(&self, index: usize) -> Result<Vec<Values>, UserError> {
         let (mut readers, rows) = self.open_group(index)?;
         let first_row = (0..index)
             .map(|g| self.reader.metadata().row_group(g).num_rows())
@@ -283,6 +293,12 @@ impl Chunks {
     /// The next rows, at most `max_rows` (and never across a row group), one [`Values`] per column;
     /// `None` at the end of the table.
     pub fn next_chunk(&mut self, max_rows: usize) -> Result<Option<Vec<Values>>, UserError> {
+        let file = self.table.file.clone();
+        super::guard::guarded(&file, || self.read_chunk(max_rows))
+    }
+
+    /// [`Chunks::next_chunk`]'s body.
+    fn read_chunk(&mut self, max_rows: usize) -> Result<Option<Vec<Values>>, UserError> {
         while self.left == 0 {
             if self.group >= self.table.row_groups() {
                 return Ok(None);
