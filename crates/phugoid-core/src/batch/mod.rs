@@ -31,6 +31,7 @@ mod chunk;
 mod columns;
 mod eigenvalues;
 mod kernel_pass;
+mod models;
 mod options;
 mod roots;
 mod sensitivity;
@@ -42,6 +43,7 @@ mod vector_pass;
 pub use approx::{approx_phugoid, approx_sensitivities, phillips_full_phugoid};
 pub use columns::{DerivativeColumns, ModeOutput};
 pub(crate) use eigenvalues::exact_eigenvalues;
+pub use models::ModelColumns;
 #[doc(hidden)]
 pub use options::STREAMING_BYTES;
 pub use options::{BatchOptions, BatchStats, VectorStores};

@@ -14,6 +14,7 @@
 //! - [`Form`]: the flat names of CSV columns and Python keyword arguments;
 //! - [`parse`] / [`read`]: the TOML reader, whose errors carry file, line and column.
 
+mod columns;
 mod flat;
 pub mod keys;
 mod load;
@@ -24,6 +25,7 @@ mod set;
 mod toml_reader;
 mod units;
 
+pub use columns::{CaseColumn, DerivativeChunk, DerivativeTable};
 pub use flat::{
     control_arguments, derivative_columns, dimensional_arguments, dimensional_columns, Form,
 };

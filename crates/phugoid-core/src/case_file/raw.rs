@@ -137,11 +137,7 @@ impl RawCase {
     /// The value, or the key's default, or the error naming it.
     fn need(&self, table: Table, name: &str) -> Result<f64, CaseError> {
         let i = at(table, name);
-        match (self.values[i], KEYS[i].need) {
-            (Some(v), _) => Ok(v),
-            (None, Need::Default(d)) => Ok(d),
-            (None, _) => Err(CaseError::Missing(i)),
-        }
+        need(i, self.values[i])
     }
 
     /// One of two keys that exclude each other: `Ok(Ok(first))`, `Ok(Err(second))`.
@@ -298,42 +294,7 @@ impl RawCase {
     }
 
     fn derivatives_spec(&self) -> Result<CaseSpec, CaseError> {
-        use Table::Derivatives as D;
-        let mut d = [0.0; 8];
-        for (slot, name) in d.iter_mut().zip(Derivatives::NAMES) {
-            *slot = self.need(D, name)?;
-        }
-        let (v, c) = (self.value(D, "airspeed"), self.value(D, "chord"));
-        let scales = match (v, c) {
-            (None, None) => None,
-            (Some(v), Some(c)) => {
-                Some(ReferenceScales::new(MetersPerSecond(v), Meters(c)).map_err(
-                    // The core names the dimensional fields; here they sit in [derivatives].
-                    |e| {
-                        let name = if e.field.ends_with("airspeed") {
-                            "airspeed"
-                        } else {
-                            "chord"
-                        };
-                        InputError::new(KEYS[at(D, name)].field(), e.value, e.expected)
-                    },
-                )?)
-            }
-            (Some(_), None) => return Err(CaseError::Missing(at(D, "chord"))),
-            (None, Some(_)) => return Err(CaseError::Missing(at(D, "airspeed"))),
-        };
-        let mut extras = [0.0; 8];
-        for (slot, name) in extras.iter_mut().zip(FullDerivatives::EXTRA_NAMES) {
-            *slot = self.need(D, name)?;
-        }
-        let model = Model {
-            derivatives: Derivatives::from_array(d),
-            extras,
-            cd_over_cl: self.value(D, "cd_over_cl"),
-            scales,
-        };
-        model.validate()?;
-        Ok(CaseSpec::Derivatives(model))
+        derivatives_model(|i| self.values[i]).map(CaseSpec::Derivatives)
     }
 
     fn dimensional_derivatives_spec(&self) -> Result<CaseSpec, CaseError> {
@@ -358,4 +319,80 @@ impl RawCase {
         d.reduce()?;
         Ok(CaseSpec::DimensionalDerivatives(d))
     }
+}
+
+/// Key `i`'s value `value`, or its default, or the error naming it.
+fn need(i: usize, value: Option<f64>) -> Result<f64, CaseError> {
+    match (value, KEYS[i].need) {
+        (Some(v), _) => Ok(v),
+        (None, Need::Default(d)) => Ok(d),
+        (None, _) => Err(CaseError::Missing(i)),
+    }
+}
+
+/// The indices in [`KEYS`] of the `[derivatives]` keys the rule of [`derivatives_model`] reads, found by
+/// name once.
+struct DerivativeKeys {
+    /// In the order of [`Derivatives::NAMES`].
+    base: [usize; 8],
+    airspeed: usize,
+    chord: usize,
+    cd_over_cl: usize,
+    /// In the order of [`FullDerivatives::EXTRA_NAMES`].
+    extras: [usize; 8],
+}
+
+impl DerivativeKeys {
+    fn get() -> &'static Self {
+        use Table::Derivatives as D;
+        static KEYS_OF_D: std::sync::OnceLock<DerivativeKeys> = std::sync::OnceLock::new();
+        KEYS_OF_D.get_or_init(|| DerivativeKeys {
+            base: Derivatives::NAMES.map(|n| at(D, n)),
+            airspeed: at(D, "airspeed"),
+            chord: at(D, "chord"),
+            cd_over_cl: at(D, "cd_over_cl"),
+            extras: FullDerivatives::EXTRA_NAMES.map(|n| at(D, n)),
+        })
+    }
+}
+
+/// The rule of a `[derivatives]` case: `value(i)` is the value of key `i` of [`KEYS`] (`None`: not given);
+/// the eight derivatives required, the reference scales both or neither (and positive), the full model's
+/// terms zero when absent, then the core's checks ([`Model::validate`]). [`RawCase::to_spec`] reads a case
+/// through it, and [`super::DerivativeTable`] each row of a table's columns, so both give the same model
+/// and the same error.
+pub(super) fn derivatives_model(value: impl Fn(usize) -> Option<f64>) -> Result<Model, CaseError> {
+    let k = DerivativeKeys::get();
+    let mut d = [0.0; 8];
+    for (slot, &i) in d.iter_mut().zip(&k.base) {
+        *slot = need(i, value(i))?;
+    }
+    let scales = match (value(k.airspeed), value(k.chord)) {
+        (None, None) => None,
+        (Some(v), Some(c)) => Some(ReferenceScales::new(MetersPerSecond(v), Meters(c)).map_err(
+            // The core names the dimensional fields; here they sit in [derivatives].
+            |e| {
+                let i = if e.field.ends_with("airspeed") {
+                    k.airspeed
+                } else {
+                    k.chord
+                };
+                InputError::new(KEYS[i].field(), e.value, e.expected)
+            },
+        )?),
+        (Some(_), None) => return Err(CaseError::Missing(k.chord)),
+        (None, Some(_)) => return Err(CaseError::Missing(k.airspeed)),
+    };
+    let mut extras = [0.0; 8];
+    for (slot, &i) in extras.iter_mut().zip(&k.extras) {
+        *slot = need(i, value(i))?;
+    }
+    let model = Model {
+        derivatives: Derivatives::from_array(d),
+        extras,
+        cd_over_cl: value(k.cd_over_cl),
+        scales,
+    };
+    model.validate()?;
+    Ok(model)
 }
