@@ -2,7 +2,7 @@
 //! buffered reader (the file is never held whole), and a sink writing each chunk's rows (the input fields
 //! as read, then the results), formatted in parallel blocks and written in order.
 
-use super::evaluate::{result_columns, Evaluated, Rows};
+use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
 use super::parquet_io::ParquetRows;
 use super::{Sink, Source};
@@ -128,6 +128,24 @@ impl Rows for CsvRows {
             .par_iter()
             .map(|r| header.model_of_text(r.len(), |i| r.get(i).unwrap_or("")))
             .collect()
+    }
+
+    /// The cells parsed column by column; a record of the wrong length is bad for its length alone.
+    fn case_values(&self, header: &Header) -> CaseValues {
+        let errors = self
+            .records
+            .iter()
+            .map(|r| header.length_error(r.len()))
+            .collect();
+        let cases = header.case_columns();
+        let width = header.names.len();
+        CaseValues::by_column(cases.len(), errors, |j| {
+            let c = cases[j];
+            ValueColumn::collect(self.records.iter().map(|r| match r.get(c) {
+                Some(text) if r.len() == width => header.number_of_text(c, text),
+                _ => Ok(None),
+            }))
+        })
     }
 }
 

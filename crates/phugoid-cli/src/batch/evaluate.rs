@@ -1,10 +1,13 @@
-//! One chunk of rows through the core: each row's model (parallel), every method over the chunk's columns
-//! with the core's structure-of-arrays batch functions ([`phugoid_core::batch`], parallel inside), and the
-//! bad rows (a row without a model, or whose exact eigen-solver did not converge).
+//! One chunk of rows through the core: the rows' models as the batch's columns (a table of derivative
+//! columns read column by column, [`DerivativeTable`]; another form row by row, each row's case), every
+//! method over the chunk's columns with the core's structure-of-arrays batch functions
+//! ([`phugoid_core::batch`], parallel inside), and the bad rows (a row without a model, or whose exact
+//! eigen-solver did not converge).
 
 use super::header::Header;
 use crate::UserError;
-use phugoid_core::batch::{self, BatchOptions, DerivativeColumns, ModeOutput};
+use phugoid_core::batch::{self, BatchOptions, ModeOutput, ModelColumns};
+use phugoid_core::case_file::{CaseColumn, DerivativeTable};
 use phugoid_core::Status;
 use phugoid_core::{Method, Model};
 
@@ -17,6 +20,81 @@ pub trait Rows: Send + Sync {
     fn line(&self, i: usize) -> u64;
     /// Each row's model, or a message naming the column, the value and what was expected (parallel).
     fn models(&self, header: &Header) -> Vec<Result<Model, String>>;
+    /// The values of the case columns ([`Header::case_columns`]), column by column, with each row's first
+    /// error of its own (a cell that is not a number, a record of the wrong length) as [`Rows::models`]
+    /// would give it.
+    fn case_values(&self, header: &Header) -> CaseValues;
+}
+
+/// One case column of a chunk as numbers.
+#[derive(Default)]
+pub struct ValueColumn {
+    /// The values (any value where not given).
+    pub values: Vec<f64>,
+    /// Whether each row gives a value; `None`: every row does.
+    pub given: Option<Vec<bool>>,
+}
+
+impl ValueColumn {
+    /// A column of cells, each a value, not given, or the message of a bad cell (then not given); the bad
+    /// cells as `(row, message)`.
+    pub fn collect(
+        cells: impl ExactSizeIterator<Item = Result<Option<f64>, String>>,
+    ) -> (Self, Vec<(usize, String)>) {
+        let mut values = Vec::with_capacity(cells.len());
+        let mut given = Vec::with_capacity(cells.len());
+        let mut bad = Vec::new();
+        for (i, cell) in cells.enumerate() {
+            let v = cell.unwrap_or_else(|message| {
+                bad.push((i, message));
+                None
+            });
+            values.push(v.unwrap_or(0.0));
+            given.push(v.is_some());
+        }
+        let given = given.contains(&false).then_some(given);
+        (Self { values, given }, bad)
+    }
+
+    /// A column of numbers with their nulls.
+    pub fn of_numbers(cells: &[Option<f64>]) -> Self {
+        let values = cells.iter().map(|x| x.unwrap_or(0.0)).collect();
+        let given = cells
+            .contains(&None)
+            .then(|| cells.iter().map(Option::is_some).collect());
+        Self { values, given }
+    }
+}
+
+/// The case columns of a chunk, and the rows whose cells already make them bad.
+pub struct CaseValues {
+    /// In the order of [`Header::case_columns`].
+    pub columns: Vec<ValueColumn>,
+    /// Per row, the message of its first bad cell in column order (or of its length).
+    pub errors: Vec<Option<String>>,
+}
+
+impl CaseValues {
+    /// Columns built one by one (`column(j)` for the `j`-th case column: its values and the bad cells'
+    /// `(row, message)` in row order), in parallel; a row of `errors` keeps its first message, in column
+    /// order after the ones already there.
+    pub fn by_column(
+        cases: usize,
+        mut errors: Vec<Option<String>>,
+        column: impl Fn(usize) -> (ValueColumn, Vec<(usize, String)>) + Sync + Send,
+    ) -> Self {
+        use rayon::prelude::*;
+        let built: Vec<(ValueColumn, Vec<(usize, String)>)> =
+            (0..cases).into_par_iter().map(column).collect();
+        let mut columns = Vec::with_capacity(cases);
+        for (c, bad) in built {
+            for (i, message) in bad {
+                errors[i].get_or_insert(message);
+            }
+            columns.push(c);
+        }
+        Self { columns, errors }
+    }
 }
 
 /// A row that cannot be evaluated: its line in the file and why.
@@ -124,20 +202,11 @@ pub fn evaluate<R: Rows>(
     header: &Header,
     methods: &[Method],
 ) -> Result<Evaluated<R>, UserError> {
-    let parsed = rows.models(header);
-    let mut bad: Vec<BadRow> = parsed
-        .iter()
-        .enumerate()
-        .filter_map(|(i, p)| {
-            p.as_ref().err().map(|message| BadRow {
-                line: rows.line(i),
-                message: message.clone(),
-            })
-        })
-        .collect();
-    let models: Vec<Option<Model>> = parsed.into_iter().map(Result::ok).collect();
-    let results = methods_over(&models, methods)?;
-    let mut good: Vec<bool> = models.iter().map(Option::is_some).collect();
+    let (columns, mut good, mut bad) = match header.derivative_table() {
+        Some(table) => from_columns(&rows, header, table),
+        None => from_models(&rows, header),
+    };
+    let results = methods_over(&columns, methods)?;
     // A finite row whose exact eigen-solver did not converge is a bad row too.
     let exact = results
         .iter()
@@ -161,46 +230,72 @@ pub fn evaluate<R: Rows>(
     })
 }
 
-/// Evaluate `methods` on `models` (rows without a model get placeholder inputs whose results are ignored).
-///
-/// The full model's terms are passed as columns only where some row of these models has one, and C_D/C_L
-/// only where some row gives it: the answers of the rows do not depend on it (zero terms are the paper's
-/// model, and a row without C_D/C_L is not oscillatory for the methods that need it either way), so the
-/// output does not depend on how the rows are grouped into chunks.
+/// The chunk's columns, which rows are good and the bad ones, row by row: each row's case.
+fn from_models<R: Rows>(rows: &R, header: &Header) -> (ModelColumns, Vec<bool>, Vec<BadRow>) {
+    let parsed = rows.models(header);
+    let bad = parsed
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| {
+            p.as_ref().err().map(|message| BadRow {
+                line: rows.line(i),
+                message: message.clone(),
+            })
+        })
+        .collect();
+    let good = parsed.iter().map(Result::is_ok).collect();
+    let columns = ModelColumns::from_models(parsed.iter().map(|p| p.as_ref().ok()));
+    (columns, good, bad)
+}
+
+/// The chunk's columns, which rows are good and the bad ones, column by column: the case columns'
+/// values through the core's [`DerivativeTable`], the rows with a bad cell left out.
+fn from_columns<R: Rows>(
+    rows: &R,
+    header: &Header,
+    table: &DerivativeTable,
+) -> (ModelColumns, Vec<bool>, Vec<BadRow>) {
+    let values = rows.case_values(header);
+    let skip: Vec<bool> = values.errors.iter().map(Option::is_some).collect();
+    let cols: Vec<CaseColumn> = values
+        .columns
+        .iter()
+        .map(|c| CaseColumn {
+            values: &c.values,
+            given: c.given.as_deref(),
+        })
+        .collect();
+    let chunk = table.read(&cols, &skip);
+    let mut good: Vec<bool> = skip.iter().map(|s| !s).collect();
+    let mut bad: Vec<BadRow> = values
+        .errors
+        .into_iter()
+        .enumerate()
+        .filter_map(|(i, e)| {
+            e.map(|message| BadRow {
+                line: rows.line(i),
+                message,
+            })
+        })
+        .collect();
+    for (i, e) in chunk.errors {
+        good[i] = false;
+        bad.push(BadRow {
+            line: rows.line(i),
+            message: header.with_column(e.to_string()),
+        });
+    }
+    (chunk.columns, good, bad)
+}
+
+/// Evaluate `methods` on a chunk's `columns` (rows without a model hold NaN, which the core marks invalid;
+/// their results are ignored).
 fn methods_over(
-    models: &[Option<Model>],
+    columns: &ModelColumns,
     methods: &[Method],
 ) -> Result<Vec<MethodColumns>, UserError> {
-    let n = models.len();
-    // Structure of arrays for the core; a bad row gets NaN derivatives, which the core marks invalid.
-    let mut cols: [Vec<f64>; 8] = std::array::from_fn(|_| Vec::with_capacity(n));
-    let full = models
-        .iter()
-        .flatten()
-        .any(|m| m.extras.iter().any(|&x| x != 0.0));
-    let mut extras: [Vec<f64>; 8] = std::array::from_fn(|_| Vec::new());
-    let mut cd_over_cl = Vec::with_capacity(n);
-    let mut any_cdcl = false;
-    for m in models {
-        let a = m.map_or([f64::NAN; 8], |m| m.derivatives.to_array());
-        for (c, v) in cols.iter_mut().zip(a) {
-            c.push(v);
-        }
-        if full {
-            let e = m.map_or([f64::NAN; 8], |m| m.extras);
-            for (c, v) in extras.iter_mut().zip(e) {
-                c.push(v);
-            }
-        }
-        let r = m.and_then(|m| m.cd_over_cl);
-        any_cdcl |= r.is_some();
-        // NaN marks "not given" for this row: the core then reports the methods needing it as unusable.
-        cd_over_cl.push(r.unwrap_or(f64::NAN));
-    }
-    let mut columns = DerivativeColumns::new(std::array::from_fn(|i| cols[i].as_slice()))?;
-    if full {
-        columns = columns.with_extras(std::array::from_fn(|i| Some(extras[i].as_slice())))?;
-    }
+    let n = columns.len();
+    let derivatives = columns.columns()?;
     let options = BatchOptions::default();
     let mut out = Vec::with_capacity(methods.len());
     for &method in methods {
@@ -217,8 +312,8 @@ fn methods_over(
             vector: None,
         };
         // Only the methods that use C_D/C_L get it: the core treats a NaN there as invalid input.
-        let cdcl = (any_cdcl && method.needs_drag_to_lift()).then_some(cd_over_cl.as_slice());
-        batch::approx_phugoid(method, &columns, cdcl, target, &options)?;
+        let cdcl = columns.cd_over_cl().filter(|_| method.needs_drag_to_lift());
+        batch::approx_phugoid(method, &derivatives, cdcl, target, &options)?;
         out.push(mc);
     }
     Ok(out)

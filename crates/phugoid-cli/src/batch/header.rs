@@ -2,7 +2,7 @@
 //! the header (each column once, the columns a case needs) and the model of one row from its values.
 
 use crate::UserError;
-use phugoid_core::case_file::{CaseError, Form, RawCase};
+use phugoid_core::case_file::{CaseError, DerivativeTable, Form, RawCase};
 use phugoid_core::Model;
 
 /// How each input column is used.
@@ -12,6 +12,10 @@ pub struct Header {
     slots: Vec<Option<usize>>,
     /// The column names, trimmed.
     pub names: Vec<String>,
+    /// The case columns (those with a slot), in order.
+    case_columns: Vec<usize>,
+    /// The case columns read column by column, when they are `[derivatives]` keys.
+    derivative_table: Option<DerivativeTable>,
 }
 
 impl Header {
@@ -65,7 +69,52 @@ impl Header {
             }
             _ => {}
         }
-        Ok(Self { slots, names })
+        let case_columns = (0..names.len()).filter(|&c| slots[c].is_some()).collect();
+        let derivative_table = (form == Form::Derivatives)
+            .then(|| DerivativeTable::new(slots.iter().flatten().copied().collect()))
+            .flatten();
+        Ok(Self {
+            slots,
+            names,
+            case_columns,
+            derivative_table,
+        })
+    }
+
+    /// The input columns that are case columns, in order.
+    pub fn case_columns(&self) -> &[usize] {
+        &self.case_columns
+    }
+
+    /// How the case columns are read column by column, when the table is in the `[derivatives]` form
+    /// (`None`: row by row, [`Header::model_of`]).
+    pub fn derivative_table(&self) -> Option<&DerivativeTable> {
+        self.derivative_table.as_ref()
+    }
+
+    /// This header, its rows read row by row whatever the form (a test hook: both ways give the same
+    /// output).
+    pub fn row_by_row(mut self) -> Self {
+        self.derivative_table = None;
+        self
+    }
+
+    /// The message of a record of `len` fields, when the header has another number.
+    pub fn length_error(&self, len: usize) -> Option<String> {
+        (len != self.names.len()).then(|| {
+            format!(
+                "{len} fields: expected {} as in the header",
+                self.names.len()
+            )
+        })
+    }
+
+    /// The message of a boolean cell `value` in case column `column`.
+    pub fn boolean_error(&self, column: usize, value: bool) -> String {
+        format!(
+            "column {:?}: value {value} is a boolean: expected a number",
+            self.names[column]
+        )
     }
 
     /// The model of one row of `len` text cells (a CSV record; `cell(column)` is a cell's text): an empty
@@ -75,11 +124,8 @@ impl Header {
         len: usize,
         cell: impl Fn(usize) -> &'a str,
     ) -> Result<Model, String> {
-        if len != self.names.len() {
-            return Err(format!(
-                "{len} fields: expected {} as in the header",
-                self.names.len()
-            ));
+        if let Some(e) = self.length_error(len) {
+            return Err(e);
         }
         self.model_of(|column| self.number_of_text(column, cell(column)))
     }
@@ -117,7 +163,7 @@ impl Header {
     }
 
     /// Prefix a case message (`aero.cm_q = NaN: ...`) with the column it came from.
-    fn with_column(&self, message: String) -> String {
+    pub fn with_column(&self, message: String) -> String {
         let field = message.split([' ', ':']).next().unwrap_or("");
         let column = field.rsplit('.').next().unwrap_or("");
         if self.names.iter().any(|n| n == column) {

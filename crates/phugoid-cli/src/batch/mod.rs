@@ -24,8 +24,10 @@
 //! of the system's temporary directory ([`crate::output::write_whole`]). A bad row stops the writing, not
 //! the reading: the rest of the table is still read and evaluated, so that the message counts every bad row.
 //!
-//! Test hook: the environment variable `PHUGOID_BATCH_CHUNK_ROWS` sets the rows per chunk (the tests use
-//! small chunks to cross chunk boundaries); it changes nothing in the output.
+//! Test hooks: the environment variable `PHUGOID_BATCH_CHUNK_ROWS` sets the rows per chunk (the tests use
+//! small chunks to cross chunk boundaries), and `PHUGOID_BATCH_ROW_BY_ROW` (any value) reads a table of
+//! derivative columns row by row, each row as a case, in place of column by column (the tests compare
+//! the two); neither changes anything in the output.
 
 mod csv_io;
 mod evaluate;
@@ -105,6 +107,17 @@ pub const DEFAULT_CHUNK_ROWS: usize = 16_384;
 
 /// Environment variable overriding [`DEFAULT_CHUNK_ROWS`] (a test hook).
 const CHUNK_ROWS_VARIABLE: &str = "PHUGOID_BATCH_CHUNK_ROWS";
+
+/// Environment variable making every table read row by row (a test hook).
+const ROW_BY_ROW_VARIABLE: &str = "PHUGOID_BATCH_ROW_BY_ROW";
+
+/// The header a run uses: `header`, or read row by row under the test hook.
+fn run_header(header: &Header) -> Header {
+    match std::env::var_os(ROW_BY_ROW_VARIABLE) {
+        Some(_) => header.clone().row_by_row(),
+        None => header.clone(),
+    }
+}
 
 /// Where rows come from, a chunk at a time.
 pub trait Source: Send {
@@ -398,7 +411,7 @@ pub fn run(args: Args) -> Result<(), UserError> {
     };
     if TableFormat::of_extension(&args.table) == Some(TableFormat::Parquet) {
         let source = ParquetSource::open(&args.table, &file)?;
-        let header = source.header().clone();
+        let header = run_header(source.header());
         let kinds = source.kinds();
         let size = std::fs::metadata(&args.table).map_or(0, |m| m.len());
         return run_with(source, &plan(&header, "row"), &args, format, &kinds, size);
@@ -412,7 +425,7 @@ pub fn run(args: Args) -> Result<(), UserError> {
         return Err(empty(&file));
     }
     let source = CsvSource::new(open()?, &file)?;
-    let header = source.header().clone();
+    let header = run_header(source.header());
     // A CSV table's columns are text: carried through as read.
     let kinds = vec![Kind::Text; header.names.len()];
     run_with(source, &plan(&header, "line"), &args, format, &kinds, size)

@@ -4,7 +4,7 @@
 //! results as float64 and booleans).
 
 use super::csv_io::CsvRows;
-use super::evaluate::{result_columns, Evaluated, Rows};
+use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
 use super::{Sink, Source};
 use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Values};
@@ -83,10 +83,7 @@ impl ParquetRows {
             Values::Text(v) => header.number_of_text(column, v[i].as_deref().unwrap_or("")),
             Values::Flag(v) => match v[i] {
                 None => Ok(None),
-                Some(b) => Err(format!(
-                    "column {:?}: value {b} is a boolean: expected a number",
-                    header.names[column]
-                )),
+                Some(b) => Err(header.boolean_error(column, b)),
             },
             numbers => Ok(numbers.number(i)),
         }
@@ -108,6 +105,19 @@ impl Rows for ParquetRows {
             .into_par_iter()
             .map(|i| header.model_of(|column| self.value(header, column, i)))
             .collect()
+    }
+
+    /// Number columns as they are (no text, no cell by cell reading); other columns cell by cell as
+    /// [`Rows::models`] reads them.
+    fn case_values(&self, header: &Header) -> CaseValues {
+        let cases = header.case_columns();
+        CaseValues::by_column(cases.len(), vec![None; self.len()], |j| {
+            let c = cases[j];
+            match &self.columns[c] {
+                Values::Real(v) => (ValueColumn::of_numbers(v), Vec::new()),
+                other => ValueColumn::collect((0..other.len()).map(|i| self.value(header, c, i))),
+            }
+        })
     }
 }
 
