@@ -153,6 +153,8 @@ impl Rows for CsvRows {
 /// flags of the exact solution.
 pub struct CsvSink<'w> {
     w: &'w mut (dyn Write + Send),
+    /// The number of input columns.
+    inputs: usize,
 }
 
 impl<'w> CsvSink<'w> {
@@ -165,7 +167,10 @@ impl<'w> CsvSink<'w> {
         let mut head: Vec<String> = header.names.clone();
         head.extend(result_columns(methods).into_iter().map(|c| c.name));
         table::write_record(w, &head)?;
-        Ok(Self { w })
+        Ok(Self {
+            w,
+            inputs: header.names.len(),
+        })
     }
 
     /// Write a chunk's rows: `input(out, i)` writes row `i`'s input fields, then the results follow.
@@ -207,9 +212,12 @@ impl<'w> CsvSink<'w> {
 impl Sink<CsvRows> for CsvSink<'_> {
     fn write_chunk(&mut self, chunk: &Evaluated<CsvRows>) -> Result<(), UserError> {
         let records = &chunk.rows.records;
+        let inputs = self.inputs;
+        // A record of another length (a bad row kept by --skip-bad) is written with the header's columns,
+        // as the Parquet sink does: empty cells past its end, its extra fields left out.
         self.write_evaluated(chunk, |out, i| {
-            for field in records[i].iter() {
-                out.write_field(field)?;
+            for j in 0..inputs {
+                out.write_field(records[i].get(j).unwrap_or(""))?;
             }
             Ok(())
         })
