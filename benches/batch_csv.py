@@ -5,7 +5,9 @@ For each row count: a generated derivative table (a block of 4096 distinct seede
 names differ) is evaluated by the release binary (`phugoid batch IN -o OUT`), then pyarrow reads the same
 input CSV and writes the program's own output table (read back beforehand, not timed) as CSV: the cost of
 reading and writing these tables with Apache Arrow's C++ CSV reader and writer, which is the anchor. Peak
-memory is the largest `VmHWM` of `/proc/PID/status` seen while the process runs.
+memory is the largest `VmHWM` of `/proc/PID/status` seen while the process runs. Each time is the best run's
+wall with its CPU seconds (user + system, every thread) beside it: on a shared machine the CPU is the steadier
+comparison.
 
 With `--formats parquet`: the same table written as Parquet by pyarrow (`pyarrow.parquet.write_table`,
 pyarrow's defaults), `phugoid batch IN.parquet -o OUT.parquet`, against pyarrow reading the same input
@@ -60,12 +62,13 @@ def generate(path, rows):
 
 
 def run_measured(argv, limit_mb=None):
-    """Run argv; return (wall seconds, peak RSS in MiB)."""
+    """Run argv; return (wall seconds, peak RSS in MiB, CPU seconds of every thread)."""
     def limit():
         if limit_mb:
             n = limit_mb << 20
             resource.setrlimit(resource.RLIMIT_AS, (n, n))
 
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, preexec_fn=limit)
     status = f"/proc/{p.pid}/status"
@@ -82,16 +85,18 @@ def run_measured(argv, limit_mb=None):
             break
         time.sleep(0.005)
     wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
     if p.returncode != 0:
         sys.exit(f"{' '.join(argv)}: exit {p.returncode}")
-    return wall, peak / 1024
+    return wall, peak / 1024, cpu
 
 
 def pyarrow_time(fmt, inp, out_table, tmp):
     import pyarrow.csv as pc
     import pyarrow.parquet as pq
 
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     if fmt == "csv":
         pc.read_csv(inp)
         pc.write_csv(out_table, tmp)
@@ -99,7 +104,7 @@ def pyarrow_time(fmt, inp, out_table, tmp):
         pq.read_table(inp)
         text = [f.name for f in out_table.schema if f.type == "string"]
         pq.write_table(out_table, tmp, compression="snappy", use_dictionary=text)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, time.process_time() - cpu
 
 
 def read_output(fmt, path):
@@ -132,7 +137,8 @@ def main():
     os.makedirs(a.dir, exist_ok=True)
     pa_max = int(float(a.pyarrow_max_rows))
     print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} CPUs; best of {a.repeat}")
-    print("| format | rows | input | output | phugoid batch | peak RSS | pyarrow read + write | ratio |")
+    print("wall of the best run, its CPU seconds (every thread) in parentheses")
+    print("| format | rows | input | output | phugoid batch | peak RSS | pyarrow read + write | ratio wall (CPU) |")
     print("|---|---|---|---|---|---|---|---|")
     for rows in [int(float(r)) for r in a.rows.split(",")]:
         for fmt in a.formats.split(","):
@@ -144,19 +150,19 @@ def main():
                 generate_parquet(inp, csv_in)
             out = os.path.join(a.dir, f"out-{rows}.{fmt}")
             runs = [run_measured([a.binary, "batch", inp, "-o", out], a.limit_mb) for _ in range(a.repeat)]
-            wall = min(w for w, _ in runs)
-            rss = max(r for _, r in runs)
+            wall, _, cpu = min(runs)
+            rss = max(r for _, r, _ in runs)
             mb = lambda p: os.path.getsize(p) / 1e6
             pa_cell, ratio = "-", "-"
             if rows <= pa_max:
                 table = read_output(fmt, out)
                 tmp = os.path.join(a.dir, f"pyarrow-{rows}.{fmt}")
-                t = min(pyarrow_time(fmt, inp, table, tmp) for _ in range(a.repeat))
+                t, t_cpu = min(pyarrow_time(fmt, inp, table, tmp) for _ in range(a.repeat))
                 del table
                 os.remove(tmp)
-                pa_cell, ratio = f"{t:.2f} s", f"{wall / t:.2f}"
+                pa_cell, ratio = f"{t:.2f} s ({t_cpu:.2f})", f"{wall / t:.2f} ({cpu / t_cpu:.2f})"
             print(
-                f"| {fmt} | {rows:.0e} | {mb(inp):.0f} MB | {mb(out):.0f} MB | {wall:.2f} s ({rows / wall / 1e3:.0f} k rows/s) "
+                f"| {fmt} | {rows:.0e} | {mb(inp):.0f} MB | {mb(out):.0f} MB | {wall:.2f} s ({cpu:.2f}), {rows / wall / 1e3:.0f} k rows/s "
                 f"| {rss:.0f} MiB | {pa_cell} | {ratio} |",
                 flush=True,
             )

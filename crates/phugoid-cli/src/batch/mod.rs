@@ -13,8 +13,10 @@
 //!
 //! The table streams through in chunks ([`DEFAULT_CHUNK_ROWS`] rows), so memory does not grow with its
 //! length: a [`Source`] reads a chunk of rows (sequential: the CSV reader is; in a thread of its own, ahead
-//! of the rest), [`evaluate::evaluate`] turns each row into a core [`Model`] (parallel) and evaluates the
-//! methods with the core's structure-of-arrays batch functions ([`phugoid_core::batch`], parallel inside),
+//! of the rest), [`evaluate::evaluate`] turns the chunk into the core's columns (a table of derivative
+//! columns column by column, cells parsed or Parquet numbers taken as they are, through the core's
+//! [`phugoid_core::case_file::DerivativeTable`]; a table in another form row by row, each row a core
+//! [`Model`], in parallel) and evaluates the methods with the core's structure-of-arrays batch functions ([`phugoid_core::batch`], parallel inside),
 //! and a [`Sink`] writes the chunk's rows while the next chunk is evaluated. The CSV source and sink are
 //! [`csv_io`]'s.
 //!
