@@ -7,7 +7,7 @@ use super::csv_io::CsvRows;
 use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
 use super::{Sink, Source};
-use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Values};
+use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Utf8, Values};
 use crate::UserError;
 use phugoid_core::{Method, Model};
 use rayon::prelude::*;
@@ -80,7 +80,9 @@ impl ParquetRows {
     /// null not given; a boolean column is no number.
     fn value(&self, header: &Header, column: usize, i: usize) -> Result<Option<f64>, String> {
         match &self.columns[column] {
-            Values::Text(v) => header.number_of_text(column, v[i].as_deref().unwrap_or("")),
+            Values::Text(v) => {
+                header.number_of_text(column, v[i].as_ref().map_or("", Utf8::as_str))
+            }
             Values::Flag(v) => match v[i] {
                 None => Ok(None),
                 Some(b) => Err(header.boolean_error(column, b)),
@@ -218,7 +220,7 @@ enum Input<'a> {
     /// Flags (1, 0, NaN for null).
     Flag(Vec<f64>),
     Integer(&'a [Option<i64>]),
-    Text(Vec<&'a str>),
+    Text(&'a [Option<Utf8>]),
 }
 
 impl<'a> Input<'a> {
@@ -231,7 +233,7 @@ impl<'a> Input<'a> {
                     .collect(),
             ),
             Values::Integer(v) => Input::Integer(v),
-            Values::Text(v) => Input::Text(v.iter().map(|s| s.as_deref().unwrap_or("")).collect()),
+            Values::Text(v) => Input::Text(v),
         }
     }
 
@@ -240,7 +242,7 @@ impl<'a> Input<'a> {
             Input::Real(v) => Cells::Nullable(v),
             Input::Flag(v) => Cells::Flag(v),
             Input::Integer(v) => Cells::Integer(v),
-            Input::Text(v) => Cells::Text(v),
+            Input::Text(v) => Cells::Utf8(v),
         }
     }
 }

@@ -32,7 +32,7 @@ mod guard;
 pub mod read;
 pub mod write;
 
-pub use read::{Chunks, TableReader, Values};
+pub use read::{Chunks, TableReader, Utf8, Values};
 pub use write::TableWriter;
 
 use phugoid_core::sweep::ColumnKind;
@@ -109,6 +109,8 @@ pub enum Cells<'a> {
     Status(&'a [Status]),
     /// Text; an empty cell is null.
     Text(&'a [&'a str]),
+    /// Text as read from a Parquet table; a null or empty cell is null.
+    Utf8(&'a [Option<Utf8>]),
 }
 
 impl<'a> Cells<'a> {
@@ -128,6 +130,7 @@ impl<'a> Cells<'a> {
             Cells::Integer(v) => v.len(),
             Cells::Status(v) => v.len(),
             Cells::Text(v) => v.len(),
+            Cells::Utf8(v) => v.len(),
         }
     }
 
@@ -143,7 +146,7 @@ impl<'a> Cells<'a> {
             Cells::Flag(_) => Kind::Flag,
             Cells::Integer(_) => Kind::Integer,
             Cells::Status(_) => Kind::Status,
-            Cells::Text(_) => Kind::Text,
+            Cells::Text(_) | Cells::Utf8(_) => Kind::Text,
         }
     }
 }

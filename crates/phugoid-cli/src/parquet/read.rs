@@ -35,7 +35,38 @@ pub enum Values {
     /// BOOLEAN columns.
     Flag(Vec<Option<bool>>),
     /// UTF-8 string columns.
-    Text(Vec<Option<String>>),
+    Text(Vec<Option<Utf8>>),
+}
+
+/// A text cell as read: bytes checked to be UTF-8, shared with the buffer they were decoded from (a
+/// carried-through column is written back without a copy of its cells).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Utf8(ByteArray);
+
+impl Utf8 {
+    /// Bytes known to be UTF-8, or `None`.
+    fn new(bytes: ByteArray) -> Option<Self> {
+        std::str::from_utf8(bytes.data())
+            .is_ok()
+            .then_some(Self(bytes))
+    }
+
+    /// The text.
+    pub fn as_str(&self) -> &str {
+        // Checked when made: the fallback is never taken.
+        std::str::from_utf8(self.0.data()).unwrap_or("")
+    }
+
+    /// The bytes, as the column writer takes them (a shared reference, not a copy).
+    pub fn bytes(&self) -> &ByteArray {
+        &self.0
+    }
+}
+
+impl From<&str> for Utf8 {
+    fn from(s: &str) -> Self {
+        Self(ByteArray::from(s))
+    }
 }
 
 impl Values {
@@ -73,7 +104,7 @@ impl Values {
             }),
             Values::Integer(v) => v[i].map_or(Cow::Borrowed(""), |x| Cow::Owned(x.to_string())),
             Values::Flag(v) => Cow::Borrowed(v[i].map_or("", crate::table::flag)),
-            Values::Text(v) => Cow::Borrowed(v[i].as_deref().unwrap_or("")),
+            Values::Text(v) => Cow::Borrowed(v[i].as_ref().map_or("", Utf8::as_str)),
         }
     }
 }
@@ -357,7 +388,7 @@ fn read_values(
             for (i, cell) in cells.into_iter().enumerate() {
                 text.push(match cell {
                     None => None,
-                    Some(b) => Some(utf8(b).ok_or_else(|| {
+                    Some(b) => Some(Utf8::new(b).ok_or_else(|| {
                         format!(
                             "row {} is not UTF-8 text: expected strings",
                             first_row + i + 1
@@ -369,11 +400,6 @@ fn read_values(
         }
         _ => return Err("the column's type changed: expected one type".into()),
     })
-}
-
-/// A byte array as a string, if it is UTF-8.
-fn utf8(b: ByteArray) -> Option<String> {
-    String::from_utf8(b.data().to_vec()).ok()
 }
 
 /// The next `rows` rows of one column, nulls as `None`.

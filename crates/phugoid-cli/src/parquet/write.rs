@@ -271,6 +271,17 @@ fn encode(
                 }
                 w.write_batch(&values, Some(&def), None)?;
             }
+            (Cells::Utf8(v), ColumnWriter::ByteArrayColumnWriter(w)) => {
+                let mut values = Vec::with_capacity(v.len());
+                for s in *v {
+                    let cell = s.as_ref().filter(|s| !s.as_str().is_empty());
+                    def.push(i16::from(cell.is_some()));
+                    if let Some(s) = cell {
+                        values.push(s.bytes().clone());
+                    }
+                }
+                w.write_batch(&values, Some(&def), None)?;
+            }
             _ => {
                 return Err(parquet::errors::ParquetError::General(format!(
                     "internal: {:?} cells for a {} column",
