@@ -2,7 +2,7 @@
 //! buffered reader (the file is never held whole), and a sink writing each chunk's rows (the input fields
 //! as read, then the results), formatted in parallel blocks and written in order.
 
-use super::evaluate::{result_columns, Evaluated, Rows};
+use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
 use super::parquet_io::ParquetRows;
 use super::{Sink, Source};
@@ -129,12 +129,32 @@ impl Rows for CsvRows {
             .map(|r| header.model_of_text(r.len(), |i| r.get(i).unwrap_or("")))
             .collect()
     }
+
+    /// The cells parsed column by column; a record of the wrong length is bad for its length alone.
+    fn case_values(&self, header: &Header) -> CaseValues {
+        let errors = self
+            .records
+            .iter()
+            .map(|r| header.length_error(r.len()))
+            .collect();
+        let cases = header.case_columns();
+        let width = header.names.len();
+        CaseValues::by_column(cases.len(), errors, |j| {
+            let c = cases[j];
+            ValueColumn::collect(self.records.iter().map(|r| match r.get(c) {
+                Some(text) if r.len() == width => header.number_of_text(c, text),
+                _ => Ok(None),
+            }))
+        })
+    }
 }
 
 /// The output table as CSV: the input columns, then `<method>_re`, `<method>_im` per method and the two
 /// flags of the exact solution.
 pub struct CsvSink<'w> {
     w: &'w mut (dyn Write + Send),
+    /// The number of input columns.
+    inputs: usize,
 }
 
 impl<'w> CsvSink<'w> {
@@ -147,7 +167,10 @@ impl<'w> CsvSink<'w> {
         let mut head: Vec<String> = header.names.clone();
         head.extend(result_columns(methods).into_iter().map(|c| c.name));
         table::write_record(w, &head)?;
-        Ok(Self { w })
+        Ok(Self {
+            w,
+            inputs: header.names.len(),
+        })
     }
 
     /// Write a chunk's rows: `input(out, i)` writes row `i`'s input fields, then the results follow.
@@ -189,9 +212,12 @@ impl<'w> CsvSink<'w> {
 impl Sink<CsvRows> for CsvSink<'_> {
     fn write_chunk(&mut self, chunk: &Evaluated<CsvRows>) -> Result<(), UserError> {
         let records = &chunk.rows.records;
+        let inputs = self.inputs;
+        // A record of another length (a bad row kept by --skip-bad) is written with the header's columns,
+        // as the Parquet sink does: empty cells past its end, its extra fields left out.
         self.write_evaluated(chunk, |out, i| {
-            for field in records[i].iter() {
-                out.write_field(field)?;
+            for j in 0..inputs {
+                out.write_field(records[i].get(j).unwrap_or(""))?;
             }
             Ok(())
         })

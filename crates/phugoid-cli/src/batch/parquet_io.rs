@@ -4,10 +4,10 @@
 //! results as float64 and booleans).
 
 use super::csv_io::CsvRows;
-use super::evaluate::{result_columns, Evaluated, Rows};
+use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
 use super::{Sink, Source};
-use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Values};
+use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Utf8, Values};
 use crate::UserError;
 use phugoid_core::{Method, Model};
 use rayon::prelude::*;
@@ -80,13 +80,12 @@ impl ParquetRows {
     /// null not given; a boolean column is no number.
     fn value(&self, header: &Header, column: usize, i: usize) -> Result<Option<f64>, String> {
         match &self.columns[column] {
-            Values::Text(v) => header.number_of_text(column, v[i].as_deref().unwrap_or("")),
+            Values::Text(v) => {
+                header.number_of_text(column, v[i].as_ref().map_or("", Utf8::as_str))
+            }
             Values::Flag(v) => match v[i] {
                 None => Ok(None),
-                Some(b) => Err(format!(
-                    "column {:?}: value {b} is a boolean: expected a number",
-                    header.names[column]
-                )),
+                Some(b) => Err(header.boolean_error(column, b)),
             },
             numbers => Ok(numbers.number(i)),
         }
@@ -108,6 +107,19 @@ impl Rows for ParquetRows {
             .into_par_iter()
             .map(|i| header.model_of(|column| self.value(header, column, i)))
             .collect()
+    }
+
+    /// Number columns as they are (no text, no cell by cell reading); other columns cell by cell as
+    /// [`Rows::models`] reads them.
+    fn case_values(&self, header: &Header) -> CaseValues {
+        let cases = header.case_columns();
+        CaseValues::by_column(cases.len(), vec![None; self.len()], |j| {
+            let c = cases[j];
+            match &self.columns[c] {
+                Values::Real(v) => (ValueColumn::of_numbers(v), Vec::new()),
+                other => ValueColumn::collect((0..other.len()).map(|i| self.value(header, c, i))),
+            }
+        })
     }
 }
 
@@ -208,7 +220,7 @@ enum Input<'a> {
     /// Flags (1, 0, NaN for null).
     Flag(Vec<f64>),
     Integer(&'a [Option<i64>]),
-    Text(Vec<&'a str>),
+    Text(&'a [Option<Utf8>]),
 }
 
 impl<'a> Input<'a> {
@@ -221,7 +233,7 @@ impl<'a> Input<'a> {
                     .collect(),
             ),
             Values::Integer(v) => Input::Integer(v),
-            Values::Text(v) => Input::Text(v.iter().map(|s| s.as_deref().unwrap_or("")).collect()),
+            Values::Text(v) => Input::Text(v),
         }
     }
 
@@ -230,7 +242,7 @@ impl<'a> Input<'a> {
             Input::Real(v) => Cells::Nullable(v),
             Input::Flag(v) => Cells::Flag(v),
             Input::Integer(v) => Cells::Integer(v),
-            Input::Text(v) => Cells::Text(v),
+            Input::Text(v) => Cells::Utf8(v),
         }
     }
 }
