@@ -15,7 +15,13 @@ use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 
 const SEED: u64 = 2026;
-const POINTS: usize = 1 << 16;
+/// Airplanes per batch (`FULL_MODEL_POINTS` to change: small enough, every column stays in cache).
+fn points() -> usize {
+    std::env::var("FULL_MODEL_POINTS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1 << 16)
+}
 
 /// Each generated airplane with full-model terms of the sizes published data give, relative to its own
 /// derivatives (C_L,q and C_L,alphadot a fraction of C_L,alpha, C_m,alphadot of C_m,q, ...).
@@ -38,7 +44,7 @@ fn full_model(d: &phugoid_core::Derivatives, rng: &mut ChaCha8Rng) -> FullDeriva
 
 /// The paper-model and full-model columns of the same airplanes (the full model's extra columns).
 fn inputs() -> (Columns, Vec<Vec<f64>>) {
-    let paper: Vec<_> = phugoid_suite::generate(SEED, POINTS)
+    let paper: Vec<_> = phugoid_suite::generate(SEED, points())
         .into_iter()
         .map(|g| g.derivatives)
         .collect();
@@ -61,9 +67,9 @@ fn full_view<'a>(cols: &'a Columns, extra: &'a [Vec<f64>]) -> DerivativeColumns<
 fn bench(c: &mut Criterion) {
     let (cols, extra) = inputs();
     let options = BatchOptions::single_thread();
-    let mut out = Outputs::new(POINTS);
+    let mut out = Outputs::new(points());
     let mut group = c.benchmark_group("full_model");
-    group.throughput(Throughput::Elements(POINTS as u64));
+    group.throughput(Throughput::Elements(points() as u64));
     group.sample_size(20);
     for vectors in [false, true] {
         let what = if vectors { "phugoid+vector" } else { "phugoid" };
@@ -89,7 +95,7 @@ fn bench(c: &mut Criterion) {
 fn once(which: &str) {
     let (cols, extra) = inputs();
     let vectors = std::env::var("FULL_MODEL_VECTORS").is_ok_and(|v| v == "1");
-    let mut out = Outputs::new(POINTS);
+    let mut out = Outputs::new(points());
     let options = BatchOptions::single_thread();
     let view = match which {
         "paper" => cols.view(),

@@ -1,13 +1,13 @@
 //! Where a chunk's passes read a point: Eq. (1)'s eight columns as they are, or the full model's columns
-//! prepared once per chunk ([`FullChunk`]), lane-wise or one by one.
+//! ([`FullChunk`]), lane-wise or one by one.
 
 use super::DerivativeColumns;
 use crate::exact::point::Point;
-use crate::exact::structured::{Extras, FullInput, KernelInput, VectorInput};
-use crate::longitudinal::derivatives::{plus, sin_cos, sin_cos_lanes};
+use crate::exact::structured::{plus, Extras, FullInput, KernelInput, VectorInput};
+use crate::longitudinal::derivatives::sin_cos_lanes;
 use crate::longitudinal::FullDerivatives;
 use crate::sensitivity::eigen::GradientInput;
-use crate::simd::{self, Compiled, Lanes, Real, VectorGroup};
+use crate::simd::{Lanes, Real, VectorGroup};
 use crate::Derivatives;
 
 /// How one value of a column is read for a lane group or a point.
@@ -98,77 +98,19 @@ impl Source for DerivativeColumns<'_> {
     }
 }
 
-/// The full model's columns of a chunk, prepared once for every pass: the effective R_x, R_z, R_M
-/// ([`FullDerivatives::effective`]), the sine and cosine of the climb angle
-/// ([`FullDerivatives::climb_sin_cos`]), the absent extra columns as zeros.
-pub(super) struct FullChunk<'a> {
-    cols: DerivativeColumns<'a>,
-    /// The effective eight, in the order of [`Derivatives::NAMES`] (R_x, R_z, R_M computed, the rest
-    /// borrowed).
-    x: [std::borrow::Cow<'a, [f64]>; 8],
-    /// R_x,q, R_z,q, R_z,alphadot, R_M,alphadot, sin gamma0, cos gamma0.
-    e: [std::borrow::Cow<'a, [f64]>; 6],
-}
+/// The full model's columns of a chunk, read as they are: each point's effective R_x, R_z, R_M
+/// ([`FullDerivatives::effective`]'s [`plus`]) and the sine and cosine of its climb angle
+/// ([`FullDerivatives::climb_sin_cos`], lane-wise by [`sin_cos_lanes`]) are formed where the
+/// point is read, an absent column as its constant.
+///
+/// Why not prepared once per chunk: writing prepared columns and reading them back cost more than forming
+/// them in registers again in each pass.
+pub(super) struct FullChunk<'a>(DerivativeColumns<'a>);
 
 impl<'a> FullChunk<'a> {
-    /// Column by column (no per-point structs): R_x, R_z, R_M plus their speed parts where given
-    /// ([`FullDerivatives::effective`]'s `plus`), the climb's sine and cosine where a climb column is given
-    /// ([`FullDerivatives::climb_sin_cos`]'s [`sin_cos`], lane-wise by [`sin_cos_lanes`]), absent columns as
-    /// constants; compiled for the best instruction set the processor has.
     pub(super) fn new(cols: &DerivativeColumns<'a>) -> Self {
-        struct Prepare<'b, 'a>(&'b DerivativeColumns<'a>);
-        impl<'a> Compiled for Prepare<'_, 'a> {
-            type Out = FullChunk<'a>;
-            #[inline(always)]
-            fn run(self) -> FullChunk<'a> {
-                prepare(self.0)
-            }
-        }
-        simd::best(Prepare(cols))
+        Self(*cols)
     }
-}
-
-/// Lanes of [`sin_cos_lanes`] in [`prepare`].
-const CLIMB_LANES: usize = 8;
-
-/// [`FullChunk::new`]'s body.
-#[inline(always)]
-fn prepare<'a>(cols: &DerivativeColumns<'a>) -> FullChunk<'a> {
-    use std::borrow::Cow;
-    let n = cols.len();
-    let base = cols.columns();
-    let constant = |v: f64| Cow::Owned(vec![v; n]);
-    // EXTRA_NAMES order: rx_u, rz_u, rm_u, rx_q, rz_q, rz_alpha_dot, rm_alpha_dot, climb_angle.
-    let with_speed_part = |j: usize| -> Cow<'a, [f64]> {
-        match cols.extras[j] {
-            None => Cow::Borrowed(base[j]),
-            Some(e) => Cow::Owned(base[j].iter().zip(e).map(|(&a, &b)| plus(a, b)).collect()),
-        }
-    };
-    let x = std::array::from_fn(|j| match j {
-        0..=2 => with_speed_part(j),
-        _ => Cow::Borrowed(base[j]),
-    });
-    let extra = |k: usize| cols.extras[k].map_or_else(|| constant(0.0), Cow::Borrowed);
-    let (sin, cos) = match cols.extras[7] {
-        None => (constant(0.0), constant(1.0)),
-        Some(g) => {
-            let mut sin = vec![0.0; n];
-            let mut cos = vec![0.0; n];
-            let lanes = n - n % CLIMB_LANES;
-            for i in (0..lanes).step_by(CLIMB_LANES) {
-                let (s, c) = sin_cos_lanes(Lanes::<CLIMB_LANES>::load(&g[i..]));
-                sin[i..i + CLIMB_LANES].copy_from_slice(&s.0);
-                cos[i..i + CLIMB_LANES].copy_from_slice(&c.0);
-            }
-            for i in lanes..n {
-                (sin[i], cos[i]) = sin_cos(g[i]);
-            }
-            (Cow::Owned(sin), Cow::Owned(cos))
-        }
-    };
-    let e = [extra(3), extra(4), extra(5), extra(6), sin, cos];
-    FullChunk { cols: *cols, x, e }
 }
 
 impl Source for FullChunk<'_> {
@@ -176,34 +118,59 @@ impl Source for FullChunk<'_> {
     type Point = FullDerivatives;
     #[inline(always)]
     fn len(&self) -> usize {
-        self.cols.len()
+        self.0.len()
     }
     #[inline(always)]
     fn input<T: Real, F: Fetch<T>>(&self, f: &F) -> FullInput<T> {
-        let e = &self.e;
+        let c = self.0.columns();
+        // EXTRA_NAMES order: rx_u, rz_u, rm_u, rx_q, rz_q, rz_alpha_dot, rm_alpha_dot, climb_angle.
+        let e = &self.0.extras;
+        let (sin, cos) = match e[7] {
+            None => (T::splat(0.0), T::splat(1.0)),
+            Some(g) => sin_cos_lanes(f.fetch(g)),
+        };
         FullInput {
             // Written out for the reason of Eq. (1)'s `input` above.
             x: [
-                f.fetch(&self.x[0]),
-                f.fetch(&self.x[1]),
-                f.fetch(&self.x[2]),
-                f.fetch(&self.x[3]),
-                f.fetch(&self.x[4]),
-                f.fetch(&self.x[5]),
-                f.fetch(&self.x[6]),
-                f.fetch(&self.x[7]),
+                with_speed_part(f, c[0], e[0]),
+                with_speed_part(f, c[1], e[1]),
+                with_speed_part(f, c[2], e[2]),
+                f.fetch(c[3]),
+                f.fetch(c[4]),
+                f.fetch(c[5]),
+                f.fetch(c[6]),
+                f.fetch(c[7]),
             ],
             e: Extras {
-                rx_q: f.fetch(&e[0]),
-                rz_q: f.fetch(&e[1]),
-                rz_alpha_dot: f.fetch(&e[2]),
-                rm_alpha_dot: f.fetch(&e[3]),
-                sin: f.fetch(&e[4]),
-                cos: f.fetch(&e[5]),
+                rx_q: fetch_or_zero(f, e[3]),
+                rz_q: fetch_or_zero(f, e[4]),
+                rz_alpha_dot: fetch_or_zero(f, e[5]),
+                rm_alpha_dot: fetch_or_zero(f, e[6]),
+                sin,
+                cos,
             },
         }
     }
     fn point(&self, i: usize) -> FullDerivatives {
-        self.cols.get_full(i)
+        self.0.get_full(i)
+    }
+}
+
+/// A derivative with its speed part added where that column is given ([`FullDerivatives::effective`]).
+// Functions, not closures: a closure returning lanes is not inlined, and its result is copied.
+#[inline(always)]
+fn with_speed_part<T: Real, F: Fetch<T>>(f: &F, base: &[f64], speed: Option<&[f64]>) -> T {
+    match speed {
+        None => f.fetch(base),
+        Some(u) => plus(f.fetch(base), f.fetch(u)),
+    }
+}
+
+/// An extra term, zero where its column is absent.
+#[inline(always)]
+fn fetch_or_zero<T: Real, F: Fetch<T>>(f: &F, column: Option<&[f64]>) -> T {
+    match column {
+        None => T::splat(0.0),
+        Some(x) => f.fetch(x),
     }
 }

@@ -97,12 +97,9 @@ fn run(cols: &DerivativeColumns, stores: VectorStores, real_pairs: bool, both: b
     bits
 }
 
-#[test]
-fn every_instruction_set_gives_the_baseline_bits() {
-    let n = 1_003;
-    let points = airplanes(n);
-    let columns = columns_of(&points);
-    let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
+/// Every instruction set writes the baseline's bits for `cols` (each vector store, real pairs or not,
+/// phugoid alone or both modes); returns the number of comparisons made.
+fn assert_instruction_sets_agree(cols: &DerivativeColumns, what: &str) -> usize {
     let isas: Vec<Isa> = [Isa::Avx2, Isa::Avx512]
         .into_iter()
         .filter(|isa| isa.available())
@@ -111,33 +108,77 @@ fn every_instruction_set_gives_the_baseline_bits() {
     for stores in [VectorStores::Cached, VectorStores::Streaming] {
         for real_pairs in [false, true] {
             for both in [false, true] {
-                let baseline = simd::forced(Isa::Baseline, || run(&cols, stores, real_pairs, both));
+                let baseline = simd::forced(Isa::Baseline, || run(cols, stores, real_pairs, both));
                 for &isa in &isas {
-                    let other = simd::forced(isa, || run(&cols, stores, real_pairs, both));
+                    let other = simd::forced(isa, || run(cols, stores, real_pairs, both));
                     assert_eq!(baseline.len(), other.len());
                     if let Some(k) = (0..baseline.len()).find(|&k| baseline[k] != other[k]) {
-                        panic!("{isa:?} differs from the baseline at word {k} ({stores:?}, real pairs {real_pairs}, both {both})");
+                        panic!("{what}: {isa:?} differs from the baseline at word {k} ({stores:?}, real pairs {real_pairs}, both {both})");
                     }
                     compared += 1;
                 }
             }
         }
     }
-    // The set has real pairs, oscillatory pairs and invalid points; the later tiers are exercised.
-    let baseline = simd::forced(Isa::Baseline, || {
-        run(&cols, VectorStores::Cached, true, true)
-    });
-    let status = &baseline[2 + 2 * n..2 + 3 * n];
-    for code in [Status::Oscillatory, Status::Real, Status::InvalidInput] {
-        assert!(status.contains(&u64::from(code.code())), "{code:?}");
+    compared
+}
+
+/// The full model's eight extra columns (in the order of `FullDerivatives::EXTRA_NAMES`) for `points`:
+/// each term a deterministic fraction of the point's own derivatives, every fifth point's pitch-rate and
+/// alpha-dot terms zero (lane groups mix the reduction with the full terms), climbs over +-1.3 rad (beyond
+/// pi/4 the library's sine and cosine, lane by lane), one extra term NaN (invalid).
+fn full_extras(points: &[[f64; 8]]) -> Vec<Vec<f64>> {
+    let mut extras: Vec<Vec<f64>> = (0..8).map(|_| Vec::with_capacity(points.len())).collect();
+    for (i, p) in points.iter().enumerate() {
+        let t = ((i * 7919) % 1000) as f64 / 1000.0 - 0.5;
+        let structural = if i % 5 == 0 { 0.0 } else { 1.0 };
+        let e = [
+            0.2 * t * p[0],
+            -0.1 * t * p[1],
+            0.3 * t * p[2],
+            structural * 0.01 * t * p[4],
+            structural * (0.1 + 0.2 * t) * p[5],
+            structural * 0.2 * t * p[5],
+            structural * (0.3 + 0.2 * t) * p[7],
+            if i % 7 == 0 { 0.0 } else { 2.6 * t },
+        ];
+        for (c, x) in extras.iter_mut().zip(e) {
+            c.push(x);
+        }
     }
-    assert!(
-        baseline[0] + baseline[1] > 0,
-        "no point left the kernel tier"
-    );
+    extras[6][11] = f64::NAN;
+    extras
+}
+
+#[test]
+fn every_instruction_set_gives_the_baseline_bits() {
+    let n = 1_003;
+    let points = airplanes(n);
+    let columns = columns_of(&points);
+    let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
+    let mut compared = assert_instruction_sets_agree(&cols, "Eq. (1)");
+    let extras = full_extras(&points);
+    let full = cols
+        .with_extras(std::array::from_fn(|j| Some(&extras[j][..])))
+        .unwrap();
+    compared += assert_instruction_sets_agree(&full, "full model");
+    // The set has real pairs, oscillatory pairs and invalid points; the later tiers are exercised.
+    for cols in [&cols, &full] {
+        let baseline = simd::forced(Isa::Baseline, || {
+            run(cols, VectorStores::Cached, true, true)
+        });
+        let status = &baseline[2 + 2 * n..2 + 3 * n];
+        for code in [Status::Oscillatory, Status::Real, Status::InvalidInput] {
+            assert!(status.contains(&u64::from(code.code())), "{code:?}");
+        }
+        assert!(
+            baseline[0] + baseline[1] > 0,
+            "no point left the kernel tier"
+        );
+    }
     // On an x86-64 processor of today both SIMD paths are compared; elsewhere at least the baseline ran.
     if cfg!(target_arch = "x86_64") && Isa::Avx512.available() {
-        assert_eq!(compared, 16);
+        assert_eq!(compared, 32);
     }
 }
 

@@ -26,7 +26,7 @@
 //! `C_x,u = V0 dC_x/dV`. All are dimensionless; `climb_angle` is gamma0 in radians, positive climbing.
 
 use crate::error::{finite, InputError};
-use crate::simd::{Lanes, Real};
+use crate::simd::Real;
 use crate::Derivatives;
 
 /// Which model a set of derivatives is: the paper's Eq. (1), or the full model.
@@ -252,24 +252,24 @@ fn horner<T: Real>(c: &[f64], x2: T) -> T {
         .fold(T::splat(0.0), |acc, &k| acc * x2 + T::splat(k))
 }
 
-/// [`sin_cos`] of `L` angles side by side, bit for bit: the polynomials in every lane (vectorized by the
-/// compiler), `(0, 1)` where an angle is zero, and the library's `sin_cos` in a lane beyond `pi/4` (or not
-/// finite), one by one.
+/// [`sin_cos`] of the lanes of `x` side by side, bit for bit: the polynomials in every lane (vectorized by
+/// the compiler), `(0, 1)` where an angle is zero, and the library's `sin` and `cos` (which are what
+/// `f64::sin_cos` returns) in a lane beyond `pi/4` (or not finite), one by one.
 #[inline(always)]
-pub(crate) fn sin_cos_lanes<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+pub(crate) fn sin_cos_lanes<T: Real>(x: T) -> (T, T) {
     let x2 = x * x;
-    let zero = Lanes::splat(0.0);
-    let sin = Lanes::select(x.ne(zero), x * horner(&SIN, x2), zero);
+    let zero = T::splat(0.0);
+    let sin = T::select(x.ne(zero), x * horner(&SIN, x2), zero);
     let cos = horner(&COS, x2);
-    let (mut sin, mut cos) = (sin.0, cos.0);
-    for l in 0..L {
-        // Not `>`: a NaN lane takes the library's answer too, as in `sin_cos`.
-        let polynomial = x.0[l].abs() <= std::f64::consts::FRAC_PI_4;
-        if !polynomial {
-            (sin[l], cos[l]) = x.0[l].sin_cos();
-        }
+    // Not `>`: a NaN lane takes the library's answer too, as in `sin_cos`.
+    let polynomial = x.abs().le(T::splat(std::f64::consts::FRAC_PI_4));
+    if T::all(polynomial) {
+        return (sin, cos);
     }
-    (Lanes(sin), Lanes(cos))
+    (
+        T::select(polynomial, sin, x.map(f64::sin)),
+        T::select(polynomial, cos, x.map(f64::cos)),
+    )
 }
 
 /// `a + b`, and `a` itself where `b` is zero.
@@ -328,6 +328,8 @@ mod tests {
             let (s, c) = super::sin_cos_lanes(Lanes::<8>::load(g));
             for (l, &x) in g.iter().enumerate() {
                 let (s0, c0) = super::sin_cos(x);
+                let (s1, c1) = super::sin_cos_lanes(x);
+                assert_eq!((s1.to_bits(), c1.to_bits()), (s0.to_bits(), c0.to_bits()));
                 assert_eq!(
                     (s.0[l].to_bits(), c.0[l].to_bits()),
                     (s0.to_bits(), c0.to_bits()),

@@ -177,6 +177,13 @@ impl Real for F8 {
     fn all(m: M8) -> bool {
         m.0 == u8::MAX
     }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        let mut x = [0.0; 8];
+        // SAFETY: eight values are writable at `x`; AVX-512F (module documentation).
+        unsafe { _mm512_storeu_pd(x.as_mut_ptr(), self.0) };
+        F8::load(&x.map(f))
+    }
 }
 
 /// Six complex components of eight points, `z[2c] + i z[2c + 1]` for component `c`, as the points' vectors

@@ -120,6 +120,10 @@ impl<const L: usize> Real for Lanes<L> {
         }
         Lanes(r)
     }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        Lanes(self.0.map(f))
+    }
 }
 
 impl<const L: usize> Lanes<L> {

@@ -56,6 +56,8 @@ pub(crate) trait Real:
     fn select(mask: Self::Mask, yes: Self, no: Self) -> Self;
     /// True when every lane of `mask` is.
     fn all(mask: Self::Mask) -> bool;
+    /// `f` of each lane, one by one (for a library function the kernels have no lane form of).
+    fn map(self, f: impl Fn(f64) -> f64) -> Self;
 }
 
 impl Real for f64 {
@@ -107,6 +109,10 @@ impl Real for f64 {
         } else {
             no
         }
+    }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        f(self)
     }
 }
 

@@ -221,6 +221,8 @@ pub(crate) fn kernel_lanes<T: Real, I: KernelInput<T>, const POLISH_SP: bool, co
     // Every stage but the first polishes the short-period factor.
     let polish = POLISH_SP || !fast;
     let c = x.quartic();
+    // Taken with the quartic, while the inputs are at hand (after it, only `c` need stay live).
+    let valid = x.valid();
     let zero = T::splat(0.0);
     let sep = T::splat(SEPARATION);
 
@@ -361,7 +363,7 @@ pub(crate) fn kernel_lanes<T: Real, I: KernelInput<T>, const POLISH_SP: bool, co
     reason = T::select(c_finite, reason, code(Fallback::NonFinite));
     // Input the caller has not validated (a derivative not finite, or R_g <= 0) is never answered here:
     // the batch then validates the point and reports it invalid.
-    reason = T::select(x.valid(), reason, code(Fallback::NonFinite));
+    reason = T::select(valid, reason, code(Fallback::NonFinite));
     KernelRoots {
         ph_re,
         ph_im,
