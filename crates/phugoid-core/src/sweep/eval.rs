@@ -2,13 +2,13 @@
 
 use super::kernel::{block_eigenvalues, ExactInput};
 use super::table::{Column, ColumnKind, PointFailure, Status, StatusColumn, SweepTable};
-use super::{track, Sweep, SweepError};
+use super::{track_pass, Sweep, SweepError};
 use crate::analysis::damping_split;
 use crate::approx::estimate_roots;
-use crate::handling::{self, Category, LevelColumns, ModeColumns, NOT_JUDGED};
+use crate::handling::{self, Category};
 use crate::mode::Roots;
 use crate::units::ReferenceScales;
-use crate::{exact, Method, Model};
+use crate::{Method, Model};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use std::ops::Range;
@@ -21,27 +21,27 @@ const MODE_CELLS: usize = 6;
 
 /// Where each quantity goes in a row (a row excludes the swept parameters, which come from the grid).
 pub(crate) struct Layout {
-    axes: usize,
-    dimensional: bool,
-    scales: bool,
-    methods: Vec<Method>,
-    mode_width: usize,
+    pub(super) axes: usize,
+    pub(super) dimensional: bool,
+    pub(super) scales: bool,
+    pub(super) methods: Vec<Method>,
+    pub(super) mode_width: usize,
     /// Offset of the first method block.
-    modes: usize,
+    pub(super) modes: usize,
     /// Offset of exact_real_root_1.
-    real_roots: usize,
+    pub(super) real_roots: usize,
     /// Offset of stability_ratio.
-    ratios: usize,
+    pub(super) ratios: usize,
     /// Offset of damping_drag.
-    damping: usize,
+    pub(super) damping: usize,
     /// Offset of damping_drag_per_s (when scales).
-    damping_s: usize,
+    pub(super) damping_s: usize,
     /// Offset of exact_phugoid_level (when scales), followed by the short-period level columns.
-    levels: usize,
+    pub(super) levels: usize,
     /// The categories of the short-period level columns, with their column names.
-    level_categories: Vec<(Category, String)>,
+    pub(super) level_categories: Vec<(Category, String)>,
     /// Row width.
-    width: usize,
+    pub(super) width: usize,
 }
 
 impl Layout {
@@ -250,14 +250,14 @@ impl Layout {
         out
     }
 
-    fn block(&self, k: usize) -> Range<usize> {
+    pub(super) fn block(&self, k: usize) -> Range<usize> {
         let start = self.modes + k * self.mode_width;
         start..start + self.mode_width
     }
 }
 
 /// Write a mode's cells; returns its status.
-pub(crate) fn fill_mode(
+pub(super) fn fill_mode(
     cells: &mut [f64],
     roots: &Roots,
     scales: Option<&ReferenceScales>,
@@ -282,7 +282,7 @@ pub(crate) fn fill_mode(
     Status::of_roots(roots)
 }
 
-fn fill_real_roots(cells: &mut [f64], roots: &Roots) {
+pub(super) fn fill_real_roots(cells: &mut [f64], roots: &Roots) {
     match roots {
         Roots::Real([a, b]) => {
             cells[0] = *a;
@@ -337,25 +337,12 @@ fn point_cells(case: &crate::Case, row: &mut [f64]) {
     row[4] = handling::n_alpha(case);
 }
 
-/// The exact method's cells of a point from its six eigenvalues (the pair [`exact::identify_modes`]
-/// picks; tracking may revise it).
-fn exact_cells(
-    layout: &Layout,
-    ev: &[Complex64; 6],
-    scales: Option<&ReferenceScales>,
-    row: &mut [f64],
-) -> Status {
-    let (phugoid, _) = exact::identify_modes(ev);
-    fill_real_roots(&mut row[layout.real_roots..layout.real_roots + 2], &phugoid);
-    fill_mode(&mut row[layout.block(0)], &phugoid, scales)
-}
-
 /// Points per parallel work item: small enough to balance two or more threads on short sweeps, large
 /// enough that the per-block bookkeeping is negligible; a block's row buffer stays in cache.
 const BLOCK: usize = 256;
 
 /// The raw exact eigenvalues of a point and its scales, kept for the tracking pass.
-type Raw = Option<([Complex64; 6], Option<ReferenceScales>)>;
+pub(super) type Raw = Option<([Complex64; 6], Option<ReferenceScales>)>;
 
 /// One work item's slices of every numeric column and every status column.
 type BlockSlices<'a> = (Vec<&'a mut [f64]>, Vec<&'a mut [Status]>);
@@ -428,11 +415,10 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                             Some(e.to_string())
                         }
                         (Ok((model, case)), Some(Ok(ev))) => {
-                            // Exact: the raw eigenvalues are kept so tracking can re-pair them.
-                            let scales = model.scales;
+                            // Exact: the raw eigenvalues are kept for the tracking pass, which writes
+                            // the exact method's cells and status.
                             other_cells(&layout, model, case.as_ref(), &mut row, &mut st);
-                            st[0] = exact_cells(&layout, &ev, scales.as_ref(), &mut row);
-                            raw[j] = Some((ev, scales));
+                            raw[j] = Some((ev, model.scales));
                             None
                         }
                         (Ok((_, case)), result) => {
@@ -460,47 +446,8 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
             });
     }
 
-    // Mode tracking along the last axis, sequential (cheap: no solve, only re-pairing), rewriting the
-    // exact method's cells where continuity picks another pair than identify_modes did.
-    let line = sweep.grid().axes().last().map_or(1, |a| a.steps).max(1);
-    let mut history: Vec<Roots> = Vec::new();
-    let exact_block = layout.block(0);
-    let mut mode_cells = vec![f64::NAN; exact_block.len()];
-    let mut roots_cells = [f64::NAN; 2];
-    // The tracked modes of every point in 1/s, for the level columns.
-    let mut tracked = TrackedModes::new(if layout.scales { n } else { 0 });
-    for i in 0..n {
-        let position_in_line = (start + i) % line;
-        if position_in_line == 0 {
-            history.clear();
-        }
-        let Some((ev, scales)) = &raw[i] else {
-            history.clear();
-            continue;
-        };
-        let (phugoid, short_period) = track::follow(&history, ev);
-        if let (true, Some(s)) = (layout.scales, scales) {
-            tracked.set(i, &phugoid, &short_period, s);
-        }
-        if history.is_empty() {
-            // The first point of a line is identify_modes' choice, already written.
-            history.push(phugoid);
-            continue;
-        }
-        status[0][i] = fill_mode(&mut mode_cells, &phugoid, scales.as_ref());
-        fill_real_roots(&mut roots_cells, &phugoid);
-        for (k, c) in exact_block.clone().enumerate() {
-            cells[c][i] = mode_cells[k];
-        }
-        cells[layout.real_roots][i] = roots_cells[0];
-        cells[layout.real_roots + 1][i] = roots_cells[1];
-        history.push(phugoid);
-    }
-
-    if layout.scales {
-        let n_alpha = layout.dimensional.then(|| cells[4].clone());
-        tracked.levels(&layout, n_alpha.as_deref(), sweep, &mut cells);
-    }
+    // The exact method along each line of the last axis (continuity), with the level columns.
+    track_pass::track_exact(&layout, sweep, start, &raw, &mut cells, &mut status[0]);
 
     // Columns: the swept parameters from the grid, then the cells.
     let axes = sweep.grid().axes();
@@ -553,93 +500,5 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
         columns,
         statuses,
         failures,
-    }
-}
-
-/// The tracked exact modes of a range in 1/s, as the level columns' input (NaN where a point failed).
-struct TrackedModes {
-    phugoid: [Vec<f64>; 3],
-    short_period: [Vec<f64>; 3],
-}
-
-impl TrackedModes {
-    fn new(n: usize) -> Self {
-        let nan = || [vec![f64::NAN; n], vec![f64::NAN; n], vec![f64::NAN; n]];
-        Self {
-            phugoid: nan(),
-            short_period: nan(),
-        }
-    }
-
-    /// Point `i`'s modes: the upper root (or larger real root), the imaginary part, the smaller real root.
-    fn set(&mut self, i: usize, phugoid: &Roots, short_period: &Roots, s: &ReferenceScales) {
-        for (cols, roots) in [
-            (&mut self.phugoid, phugoid),
-            (&mut self.short_period, short_period),
-        ] {
-            let (re, im, other) = match roots {
-                Roots::Oscillatory(l) => (l.0.re, l.0.im.abs(), f64::NAN),
-                Roots::Real([a, b]) => (*b, 0.0, *a),
-            };
-            cols[0][i] = s.rate_per_second(re).0;
-            cols[1][i] = s.rate_per_second(im).0;
-            cols[2][i] = s.rate_per_second(other).0;
-        }
-    }
-
-    /// The level columns of `layout` (the core's column form), a level code of [`NOT_JUDGED`] as an empty
-    /// cell.
-    fn levels(
-        &self,
-        layout: &Layout,
-        n_alpha: Option<&[f64]>,
-        sweep: &Sweep,
-        cells: &mut [Vec<f64>],
-    ) {
-        let n = self.phugoid[0].len();
-        fn mode(c: &[Vec<f64>; 3]) -> ModeColumns<'_> {
-            let [re, im, other] = c;
-            ModeColumns {
-                re,
-                im,
-                smaller_real: Some(other),
-            }
-        }
-        let mut ph = vec![NOT_JUDGED; n];
-        let mut sp = vec![NOT_JUDGED; n];
-        let code = |c: u8| {
-            if c == NOT_JUDGED {
-                f64::NAN
-            } else {
-                f64::from(c)
-            }
-        };
-        for (k, (category, _)) in layout.level_categories.iter().enumerate() {
-            let out = LevelColumns {
-                phugoid: &mut ph,
-                short_period: &mut sp,
-            };
-            // The columns are built here with equal lengths: the only error `levels` has cannot occur.
-            if handling::levels(
-                mode(&self.phugoid),
-                mode(&self.short_period),
-                n_alpha,
-                *category,
-                sweep.spec().handling.class,
-                out,
-            )
-            .is_err()
-            {
-                continue;
-            }
-            if k == 0 {
-                for (cell, c) in cells[layout.levels].iter_mut().zip(&ph) {
-                    *cell = code(*c);
-                }
-            }
-            for (cell, c) in cells[layout.levels + 1 + k].iter_mut().zip(&sp) {
-                *cell = code(*c);
-            }
-        }
     }
 }

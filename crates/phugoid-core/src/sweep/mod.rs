@@ -66,6 +66,7 @@
 
 mod apply;
 mod eval;
+mod track_pass;
 pub mod figures;
 pub mod grid;
 mod kernel;
