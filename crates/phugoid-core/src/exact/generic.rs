@@ -106,10 +106,16 @@ pub fn identify_modes(eigenvalues: &[Complex64; 6]) -> (Roots, Roots) {
 /// The six eigenvalues in increasing magnitude, equal magnitudes in their given order: the order of a
 /// stable sort by `norm()` (each magnitude computed once, not once per comparison).
 pub(crate) fn sorted_by_norm(eigenvalues: &[Complex64; 6]) -> [Complex64; 6] {
+    sorted_with_norms(eigenvalues).0
+}
+
+/// [`sorted_by_norm`] with each eigenvalue's `norm()` in the same order, for callers that need the
+/// magnitudes too (computed once).
+pub(crate) fn sorted_with_norms(eigenvalues: &[Complex64; 6]) -> ([Complex64; 6], [f64; 6]) {
     let norms = eigenvalues.map(|z| z.norm());
     let mut order = [0, 1, 2, 3, 4, 5];
     order.sort_by(|&a, &b| norms[a].total_cmp(&norms[b]));
-    order.map(|k| eigenvalues[k])
+    (order.map(|k| eigenvalues[k]), order.map(|k| norms[k]))
 }
 
 /// The four dynamic roots (those of the quartic of the 4x4 block) paired and identified as

@@ -66,8 +66,9 @@
 
 mod apply;
 mod eval;
-mod track_pass;
 pub mod figures;
+#[cfg(test)]
+mod follow_tests;
 pub mod grid;
 mod kernel;
 #[cfg(test)]
@@ -77,6 +78,7 @@ pub mod table;
 #[cfg(test)]
 mod tests;
 pub mod track;
+mod track_pass;
 
 pub use figures::{default_sweep, discussion, figure, FIGURES};
 pub use grid::{Axis, Grid};

@@ -81,22 +81,50 @@ pub struct Crossing {
     pub entering: bool,
 }
 
-/// The four dynamic roots: the six without the two of smallest magnitude.
-fn dynamic(ev: &[Complex64; 6]) -> [Complex64; 4] {
-    let sorted = exact::generic::sorted_by_norm(ev);
-    [sorted[2], sorted[3], sorted[4], sorted[5]]
+/// The four dynamic roots (the six without the two of smallest magnitude), with their magnitudes.
+fn dynamic(ev: &[Complex64; 6]) -> ([Complex64; 4], [f64; 4]) {
+    let (sorted, norms) = exact::generic::sorted_with_norms(ev);
+    (
+        [sorted[2], sorted[3], sorted[4], sorted[5]],
+        [norms[2], norms[3], norms[4], norms[5]],
+    )
 }
 
+/// `(a, b)` is a conjugate pair or two real roots, to `tol`. The conjugate test's magnitude
+/// `|a - conj(b)|` is at least the larger of its parts' magnitudes, so it is computed only when both parts
+/// are within `tol`.
 fn admissible(a: Complex64, b: Complex64, tol: f64) -> bool {
-    let conjugate = (a - b.conj()).norm() <= tol && (a.im.abs() > tol || b.im.abs() > tol);
     let real = a.im.abs() <= tol && b.im.abs() <= tol;
-    conjugate || real
+    if real {
+        return true;
+    }
+    let d = a - b.conj();
+    d.re.abs() <= tol && d.im.abs() <= tol && d.norm() <= tol
 }
 
-fn distance(pair: [Complex64; 2], prediction: [Complex64; 2]) -> f64 {
+/// A value at most `(z - w).norm()` as computed: a magnitude is at least its larger part's.
+fn norm_below(z: Complex64, w: Complex64) -> f64 {
+    let d = z - w;
+    d.re.abs().max(d.im.abs())
+}
+
+/// `|a - p_a| + |b - p_b|` minimized over the two orderings, when it may be below `bound` (`None` when
+/// it certainly is not). Each sum is bounded below by the sum of its terms' lower bounds ([`norm_below`];
+/// rounding is monotone), so a candidate or an ordering is dropped only when its exact distance could not
+/// be smaller: the distances compared are those of the full computation, bit for bit.
+fn distance(pair: [Complex64; 2], prediction: [Complex64; 2], bound: Option<f64>) -> Option<f64> {
+    let direct_low = norm_below(pair[0], prediction[0]) + norm_below(pair[1], prediction[1]);
+    let swapped_low = norm_below(pair[0], prediction[1]) + norm_below(pair[1], prediction[0]);
+    if bound.is_some_and(|b| direct_low.min(swapped_low) >= b) {
+        return None;
+    }
     let direct = (pair[0] - prediction[0]).norm() + (pair[1] - prediction[1]).norm();
+    if swapped_low >= direct {
+        // min(direct, swapped) is direct.
+        return Some(direct);
+    }
     let swapped = (pair[0] - prediction[1]).norm() + (pair[1] - prediction[0]).norm();
-    direct.min(swapped)
+    Some(direct.min(swapped))
 }
 
 /// The predicted phugoid pair from the history of tracked pairs.
@@ -119,22 +147,26 @@ pub fn follow(history: &[Roots], ev: &[Complex64; 6]) -> (Roots, Roots) {
     let Some(prediction) = predict(history) else {
         return exact::identify_modes(ev);
     };
-    let r = dynamic(ev);
-    let scale = r.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let (r, norms) = dynamic(ev);
+    let scale = norms.iter().copied().fold(0.0, f64::max);
     let tol = 1e-9 * scale;
     let splits = [[0, 1, 2, 3], [0, 2, 1, 3], [0, 3, 1, 2]];
-    let mut best: Option<(f64, [Complex64; 2], [Complex64; 2])> = None;
+    // The best distance so far and the two halves, as indices into `r`.
+    let mut best: Option<(f64, [usize; 2], [usize; 2])> = None;
     for s in splits {
-        let a = [r[s[0]], r[s[1]]];
-        let b = [r[s[2]], r[s[3]]];
-        if !(admissible(a[0], a[1], tol) && admissible(b[0], b[1], tol)) {
+        let a = [s[0], s[1]];
+        let b = [s[2], s[3]];
+        if !(admissible(r[a[0]], r[a[1]], tol) && admissible(r[b[0]], r[b[1]], tol)) {
             continue;
         }
         for (p, q) in [(a, b), (b, a)] {
-            let d = distance(p, prediction);
-            let better = match &best {
+            let bound = best.as_ref().map(|(d, _, _)| *d);
+            let Some(d) = distance([r[p[0]], r[p[1]]], prediction, bound) else {
+                continue;
+            };
+            let better = match bound {
                 None => true,
-                Some((bd, _, _)) => d < *bd,
+                Some(bd) => d < bd,
             };
             if better {
                 best = Some((d, p, q));
@@ -142,14 +174,16 @@ pub fn follow(history: &[Roots], ev: &[Complex64; 6]) -> (Roots, Roots) {
         }
     }
     match best {
-        Some((_, p, q)) => (pair_roots(p), pair_roots(q)),
+        Some((_, p, q)) => (pair_roots(&r, &norms, p), pair_roots(&r, &norms, q)),
         None => exact::identify_modes(ev),
     }
 }
 
-/// A pair as [`Roots`], with exact conjugates / zero imaginary parts where rounding left them off.
-fn pair_roots(p: [Complex64; 2]) -> Roots {
-    let tol = 1e-9 * p[0].norm().max(p[1].norm());
+/// The pair `r[k[0]], r[k[1]]` as [`Roots`] (`norms` their magnitudes), with exact conjugates / zero
+/// imaginary parts where rounding left them off.
+fn pair_roots(r: &[Complex64; 4], norms: &[f64; 4], k: [usize; 2]) -> Roots {
+    let p = [r[k[0]], r[k[1]]];
+    let tol = 1e-9 * norms[k[0]].max(norms[k[1]]);
     if p[0].im.abs() <= tol && p[1].im.abs() <= tol {
         Roots::from_pair(Complex64::new(p[0].re, 0.0), Complex64::new(p[1].re, 0.0))
     } else {
