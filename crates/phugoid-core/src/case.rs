@@ -236,12 +236,18 @@ impl Case {
 
     /// The model Eq. (1) is built from: the derivatives, C_D/C_L and the reference scales.
     pub fn model(&self) -> Result<crate::Model, InputError> {
-        Ok(crate::Model {
-            derivatives: self.derivatives()?,
+        Ok(self.model_of(self.derivatives()?))
+    }
+
+    /// [`Case::model`] from this case's derivatives already computed (by [`Case::derivatives`]), so a
+    /// caller that needs them for more than the model resolves them once.
+    pub(crate) fn model_of(&self, derivatives: Derivatives) -> crate::Model {
+        crate::Model {
+            derivatives,
             extras: [0.0; 8],
             cd_over_cl: Some(self.aero.cd_over_cl()),
             scales: Some(self.scales()),
-        })
+        }
     }
 
     /// The Mechanics of Flight general-aviation airplane behind the paper's Results (W = 2800 lbf,

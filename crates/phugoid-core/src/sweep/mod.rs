@@ -410,9 +410,11 @@ impl Sweep {
                 let case = spec.case().map_err(point_error)?;
                 let full = crate::longitudinal::reduce::from_case(&case, &spec.extra)
                     .map_err(point_error)?;
+                // `from_case` validated the case and computed its derivatives: the model is built on
+                // them (the same as `case.model()`, without a second reduction).
                 let model = Model {
                     extras: full.extras(),
-                    ..case.model().map_err(point_error)?
+                    ..case.model_of(full.base)
                 };
                 (model, Some(case))
             }
