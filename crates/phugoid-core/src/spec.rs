@@ -111,9 +111,18 @@ impl DimensionalSpec {
 
     /// The concrete [`Case`]: density resolved, C_L trimmed and drag from the polar where asked, validated.
     pub fn case(&self) -> Result<Case, InputError> {
+        self.case_with_density(self.density()?)
+    }
+
+    /// [`DimensionalSpec::case`] with the density already resolved from `self.air` (by
+    /// [`DimensionalSpec::density`]): a sweep resolves it once for the points that share their air.
+    pub(crate) fn case_with_density(
+        &self,
+        density: KilogramsPerCubicMeter,
+    ) -> Result<Case, InputError> {
         let condition = FlightCondition {
             airspeed: self.airspeed,
-            density: self.density()?,
+            density,
             gravity: self.gravity,
         };
         condition.validate()?;

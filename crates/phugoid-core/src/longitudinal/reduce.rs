@@ -80,7 +80,24 @@ pub fn trimmed_lift_coefficient(
 /// Errors: any input not finite or out of its domain ([`Case::validate`]), or `C_L,alphadot = 4m / (rho A_w
 /// cbar)`, where `m - Z_wdot = 0` and the model is singular (named `aero.cl_alpha_dot`).
 pub fn from_case(case: &Case, extra: &ExtraCoefficients) -> Result<FullDerivatives, InputError> {
-    let base = case.derivatives()?;
+    with_base(case, case.derivatives()?, extra)
+}
+
+/// [`from_case`] for a case already validated ([`Case::validate`], as [`crate::DimensionalSpec::case`]
+/// returns it): the same answer without validating the case a second time.
+pub(crate) fn from_valid_case(
+    case: &Case,
+    extra: &ExtraCoefficients,
+) -> Result<FullDerivatives, InputError> {
+    with_base(case, crate::case::reduce(case), extra)
+}
+
+/// The full model of `case` on its Eq. (4) derivatives `base`.
+fn with_base(
+    case: &Case,
+    base: crate::Derivatives,
+    extra: &ExtraCoefficients,
+) -> Result<FullDerivatives, InputError> {
     for (name, value) in ExtraCoefficients::NAMES.iter().zip(extra.to_array()) {
         finite(name, value)?;
     }

@@ -364,6 +364,7 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
     let mut status: Vec<Vec<Status>> = vec![vec![Status::SolverFailed; n]; m];
     let mut raw: Vec<Raw> = vec![None; n];
     let mut failures: Vec<Option<String>> = vec![None; n];
+    let grid_values = sweep.grid().values_over(&range);
 
     {
         let blocks = n.div_ceil(BLOCK);
@@ -387,12 +388,13 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
             .for_each(|(b, (((mut cols, mut stats), raw), failures))| {
                 let first = start + b * BLOCK;
                 let mut values = vec![0.0; layout.axes];
+                let mut density = None;
                 // Each point resolved to its model (or the error why it does not resolve).
                 let resolved: Vec<Result<(Model, Option<crate::Case>), SweepError>> = (0..raw
                     .len())
                     .map(|j| {
-                        sweep.grid().point_into(first + j, &mut values);
-                        sweep.resolve(&values)
+                        grid_values.point_into(first + j, &mut values);
+                        sweep.resolve_with(&values, &mut density)
                     })
                     .collect();
                 // The exact eigenvalues of the block's points in lane groups.
@@ -454,7 +456,7 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
     let mut parameters: Vec<Vec<f64>> = vec![Vec::with_capacity(n); axes.len()];
     let mut values = vec![0.0; axes.len()];
     for i in range.clone() {
-        sweep.grid().point_into(i, &mut values);
+        grid_values.point_into(i, &mut values);
         for (column, value) in parameters.iter_mut().zip(&values) {
             column.push(*value);
         }

@@ -215,6 +215,23 @@ impl Grid {
         }
     }
 
+    /// The values each axis takes over the points of `range`, computed once (a log axis' value costs two
+    /// logarithms and an exponential), for [`AxisValues::point_into`].
+    pub(crate) fn values_over(&self, range: &std::ops::Range<usize>) -> AxisValues {
+        let mut stride = 1;
+        let mut axes = Vec::with_capacity(self.axes.len());
+        for axis in self.axes.iter().rev() {
+            // Point p is at position p / stride of this axis' repeated sequence of values.
+            let first = range.start / stride;
+            let last = range.end.saturating_sub(1).max(range.start) / stride;
+            let values = (first..=last).map(|q| axis.value(q % axis.steps)).collect();
+            axes.push((stride, first, values));
+            stride *= axis.steps;
+        }
+        axes.reverse();
+        AxisValues { axes }
+    }
+
     /// The parameter values of point `index`, in axis order.
     pub fn point(&self, index: usize) -> Vec<f64> {
         self.indices(index)
@@ -222,5 +239,54 @@ impl Grid {
             .zip(&self.axes)
             .map(|(i, axis)| axis.value(i))
             .collect()
+    }
+}
+
+/// The values of a grid's axes over a range of points ([`Grid::values_over`]): for each axis its stride
+/// (the points of the axes after it), the first position of the range and the values from there.
+pub(crate) struct AxisValues {
+    axes: Vec<(usize, usize, Vec<f64>)>,
+}
+
+impl AxisValues {
+    /// [`Grid::point_into`] for a point of the range the values were taken over.
+    pub(crate) fn point_into(&self, index: usize, out: &mut [f64]) {
+        for ((stride, first, values), value) in self.axes.iter().zip(out.iter_mut()) {
+            *value = values[index / stride - first];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Axis, Grid};
+    use crate::sweep::Parameter;
+
+    #[test]
+    fn values_over_a_range_are_the_grid_points_bit_for_bit() {
+        let grid = Grid::new(vec![
+            Axis::log(Parameter::Iyy, 1000.0, 100_000.0, 7).unwrap(),
+            Axis::linear(Parameter::Airspeed, 30.0, 90.0, 5).unwrap(),
+            Axis::log(Parameter::CmAlpha, -0.01, -10.0, 3).unwrap(),
+        ])
+        .unwrap();
+        let mut want = [0.0; 3];
+        let mut got = [0.0; 3];
+        for range in [
+            0..grid.len(),
+            0..1,
+            4..5,
+            2..17,
+            14..15,
+            29..71,
+            100..grid.len(),
+        ] {
+            let values = grid.values_over(&range);
+            for i in range {
+                grid.point_into(i, &mut want);
+                values.point_into(i, &mut got);
+                assert_eq!(want.map(f64::to_bits), got.map(f64::to_bits), "point {i}");
+            }
+        }
     }
 }

@@ -87,7 +87,8 @@ pub use table::{Column, ColumnKind, PointFailure, Status, StatusColumn, SweepTab
 pub use track::{Crossing, Event, Track, Transition};
 
 use crate::error::InputError;
-use crate::spec::{CaseSpec, LiftDrag};
+use crate::spec::{Air, CaseSpec, LiftDrag};
+use crate::units::KilogramsPerCubicMeter;
 use crate::{Method, Model};
 use std::ops::Range;
 
@@ -395,6 +396,16 @@ impl Sweep {
         &self,
         values: &[f64],
     ) -> Result<(Model, Option<crate::Case>), SweepError> {
+        self.resolve_with(values, &mut None)
+    }
+
+    /// [`Sweep::resolve`] remembering the last air and its density in `density`, so that points sharing
+    /// their air (all of them unless density or altitude is swept) resolve the atmosphere once.
+    pub(crate) fn resolve_with(
+        &self,
+        values: &[f64],
+        density: &mut Option<(Air, KilogramsPerCubicMeter)>,
+    ) -> Result<(Model, Option<crate::Case>), SweepError> {
         let axes = self.grid.axes();
         let point_error = |source: InputError| SweepError::Point {
             parameters: axes.iter().map(|a| a.parameter).collect(),
@@ -407,8 +418,17 @@ impl Sweep {
                 for &i in &self.dimensional {
                     axes[i].parameter.apply_dimensional(&mut spec, values[i])?;
                 }
-                let case = spec.case().map_err(point_error)?;
-                let full = crate::longitudinal::reduce::from_case(&case, &spec.extra)
+                let rho = match density {
+                    Some((air, rho)) if same_air(air, &spec.air) => *rho,
+                    _ => {
+                        let rho = spec.density().map_err(point_error)?;
+                        *density = Some((spec.air, rho));
+                        rho
+                    }
+                };
+                // `case_with_density` validated the case: `from_valid_case` does not again.
+                let case = spec.case_with_density(rho).map_err(point_error)?;
+                let full = crate::longitudinal::reduce::from_valid_case(&case, &spec.extra)
                     .map_err(point_error)?;
                 // `from_case` validated the case and computed its derivatives: the model is built on
                 // them (the same as `case.model()`, without a second reduction).
@@ -578,5 +598,14 @@ impl Sweep {
     /// (see [`track`]). Needs a one-parameter sweep.
     pub fn crossings(&self, event: Event) -> Result<Vec<Crossing>, SweepError> {
         track::crossings(self, event)
+    }
+}
+
+/// The same air bit for bit (so that its density is the same).
+fn same_air(a: &Air, b: &Air) -> bool {
+    match (a, b) {
+        (Air::Density(x), Air::Density(y)) => x.0.to_bits() == y.0.to_bits(),
+        (Air::Altitude(x), Air::Altitude(y)) => x.0.to_bits() == y.0.to_bits(),
+        _ => false,
     }
 }
