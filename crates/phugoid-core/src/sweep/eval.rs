@@ -359,7 +359,9 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
     let w = layout.width;
     let m = layout.methods.len();
     let start = range.start;
-    let mut cells: Vec<Vec<f64>> = vec![vec![f64::NAN; n]; w];
+    // Every cell of every point is written by its block (the exact method's again by the tracking pass),
+    // so the columns start as zeroed allocations: fresh pages, faulted in by the threads that write them.
+    let mut cells: Vec<Vec<f64>> = (0..w).map(|_| vec![0.0; n]).collect();
     // (Placeholders: every point writes all its statuses.)
     let mut status: Vec<Vec<Status>> = vec![vec![Status::SolverFailed; n]; m];
     let mut raw: Vec<Raw> = vec![None; n];
