@@ -1,4 +1,5 @@
-//! Thread-count determinism of the evaluation (here because rayon is a dependency of this crate).
+//! The evaluation against its definition: the same table for any thread count, and the exact columns as
+//! the per-point functions give them (here because rayon is a dependency of this crate).
 
 use super::{figures, Axis, Parameter, SweepSpec};
 use crate::case::DragPolar;
@@ -104,4 +105,94 @@ fn a_figure_of_another_case_is_the_figure_on_that_case() {
         );
     }
     assert!(figures::figure_of(4, case).is_err());
+}
+
+/// The exact method's columns of a table (the parallel pass over lines) against the per-point functions:
+/// each point's model and kernel eigenvalues on their own, followed along each line of the last axis from
+/// the range's first point ([`super::track::follow`]), the cells and the phugoid level from those roots.
+#[test]
+fn exact_columns_are_the_per_point_functions_followed_along_each_line() {
+    use super::kernel::{block_eigenvalues, ExactInput};
+    use crate::handling::{criteria, ModeMeasures};
+    use crate::mode::Roots;
+    use crate::Status;
+    use num_complex::Complex64;
+
+    // A weak short period and R_M,alpha away from zero: the short period's natural frequency rises from
+    // below the phugoid's along each line (tests/sweep_tracking.rs runs the other way), so continuity and
+    // identify_modes part, and each line's first point (identify_modes) shows where the history restarts;
+    // with the Results airplane's scales for the periods and levels.
+    let mut model = crate::Model::paper();
+    model.derivatives.rz_alpha = -1e-4;
+    model.scales = Some(Case::mechanics_of_flight().scales());
+    let rm_q = Axis::linear(Parameter::RmQ, -3e-4, -1e-4, 3).unwrap();
+    let rm_alpha = Axis::log(Parameter::RmAlpha, -1e-7, -1e-3, 61).unwrap();
+    let sweep = SweepSpec::new(CaseSpec::Derivatives(model), vec![rm_q, rm_alpha])
+        .build()
+        .unwrap();
+    let n = sweep.len();
+    let line = 61;
+    let mut reassigned = 0;
+    for range in [0..n, 5..n - 4, 40..45, 100..101, 70..183] {
+        let table = sweep.evaluate_range(range.clone()).unwrap();
+        let col = |name: &str| &table.column(name).unwrap().values;
+        let status = &table.status(crate::Method::Exact).unwrap().values;
+        let mut history: Vec<Roots> = Vec::new();
+        for (row, i) in range.clone().enumerate() {
+            if i % line == 0 {
+                history.clear();
+            }
+            let model = sweep.model_at(i).unwrap();
+            let mut ev = [None];
+            block_eigenvalues(&[(0, ExactInput::of(&model))], &mut ev);
+            let ev = ev[0].take().unwrap().unwrap();
+            let (ph, _) = super::track::follow(&history, &ev);
+            if ph != crate::exact::identify_modes(&ev).0 {
+                reassigned += 1;
+            }
+            history.push(ph);
+            let s = model.scales.unwrap();
+            let rate = |x: f64| s.rate_per_second(x).0;
+            let (re, im, period, reals, per_second) = match ph {
+                Roots::Oscillatory(l) => {
+                    let (re, im) = (l.0.re, l.0.im);
+                    let z = Complex64::new(rate(re), rate(im));
+                    let period = 2.0 * std::f64::consts::PI / rate(im);
+                    (re, im, period, [f64::NAN; 2], Roots::from_pair(z, z.conj()))
+                }
+                Roots::Real([a, b]) => {
+                    let nan = f64::NAN;
+                    (nan, nan, nan, [a, b], Roots::Real([rate(b), rate(b)]))
+                }
+            };
+            let flag = |b: bool| if b { 1.0 } else { 0.0 };
+            let level = criteria::phugoid_level(&ModeMeasures::from_roots_per_second(&per_second));
+            let want = [
+                ("exact_re", re),
+                ("exact_im", im),
+                ("exact_dominant_re", ph.dominant().re),
+                ("exact_oscillatory", flag(ph.is_oscillatory())),
+                ("exact_divergent", flag(ph.is_divergent())),
+                (
+                    "exact_damping_ratio",
+                    ph.damping_ratio().unwrap_or(f64::NAN),
+                ),
+                ("exact_period_s", period),
+                ("exact_real_root_1", reals[0]),
+                ("exact_real_root_2", reals[1]),
+                ("exact_phugoid_level", f64::from(level.0.number())),
+            ];
+            for (name, value) in want {
+                assert_eq!(
+                    col(name)[row].to_bits(),
+                    value.to_bits(),
+                    "{name} at point {i} of range {range:?}: {} != {value}",
+                    col(name)[row]
+                );
+            }
+            assert_eq!(status[row], Status::of_roots(&ph), "status at point {i}");
+        }
+    }
+    // The grid crosses the modes' frequencies: continuity re-pairs some points.
+    assert!(reassigned > 0);
 }
