@@ -88,6 +88,30 @@ pub fn levels(
     class: Option<Class>,
     out: LevelColumns<'_>,
 ) -> Result<(), InputError> {
+    levels_by_category(
+        phugoid,
+        short_period,
+        n_alpha,
+        &[category],
+        class,
+        out.phugoid,
+        &mut [out.short_period],
+    )
+}
+
+/// [`levels`] for several categories at once, `short_period[k]` for `categories[k]`: each point's
+/// phugoid level (no category changes it) and short-period measures are computed once, the categories'
+/// bands applied to them. Errors: columns of different lengths, or not one short-period column per
+/// category.
+pub fn levels_by_category(
+    phugoid: ModeColumns<'_>,
+    short_period: ModeColumns<'_>,
+    n_alpha: Option<&[f64]>,
+    categories: &[Category],
+    class: Option<Class>,
+    phugoid_out: &mut [u8],
+    short_period_out: &mut [&mut [u8]],
+) -> Result<(), InputError> {
     let n = phugoid.len();
     phugoid.check(n, "phugoid")?;
     short_period.check(n, "short_period")?;
@@ -95,16 +119,26 @@ pub fn levels(
         "levels",
         &[
             ("n_alpha", n_alpha.map_or(n, <[f64]>::len)),
-            ("phugoid", out.phugoid.len()),
-            ("short_period", out.short_period.len()),
+            ("phugoid", phugoid_out.len()),
         ],
         n,
     )?;
+    for out in short_period_out.iter() {
+        check_lengths("levels", &[("short_period", out.len())], n)?;
+    }
+    check_lengths(
+        "levels",
+        &[("short_period (columns)", short_period_out.len())],
+        categories.len(),
+    )?;
     let (group, _) = ClassGroup::of(class);
     for i in 0..n {
-        out.phugoid[i] = phugoid_code(&phugoid, i);
+        phugoid_out[i] = phugoid_code(&phugoid, i);
         let na = n_alpha.map(|c| c[i]);
-        out.short_period[i] = short_period_code(&short_period, i, na, category, group);
+        let measures = short_period_measures(&short_period, i, na);
+        for (out, category) in short_period_out.iter_mut().zip(categories) {
+            out[i] = measures.map_or(NOT_JUDGED, |m| short_period_code(&m, na, *category, group));
+        }
     }
     Ok(())
 }
@@ -126,20 +160,28 @@ fn phugoid_code(cols: &ModeColumns<'_>, i: usize) -> u8 {
         .number()
 }
 
-fn short_period_code(
+/// The short period's measures at point `i`, `None` where it is not judged (a root or n/alpha not given
+/// or not finite, n/alpha not positive).
+fn short_period_measures(
     cols: &ModeColumns<'_>,
     i: usize,
+    n_alpha: Option<f64>,
+) -> Option<ModeMeasures> {
+    let roots = cols.roots(i)?;
+    if !roots.is_finite() || n_alpha.is_some_and(|n| !(n.is_finite() && n > 0.0)) {
+        return None;
+    }
+    Some(ModeMeasures::from_roots_per_second(&roots))
+}
+
+/// The short-period level of measures `m` for `category`: the worse of Table IV and, with n/alpha,
+/// Figures 1-3.
+fn short_period_code(
+    m: &ModeMeasures,
     n_alpha: Option<f64>,
     category: Category,
     group: ClassGroup,
 ) -> u8 {
-    let Some(roots) = cols.roots(i) else {
-        return NOT_JUDGED;
-    };
-    if !roots.is_finite() || n_alpha.is_some_and(|n| !(n.is_finite() && n > 0.0)) {
-        return NOT_JUDGED;
-    }
-    let m = ModeMeasures::from_roots_per_second(&roots);
     let damping = criteria::damping_level(m.damping_ratio, category);
     let level = match n_alpha {
         Some(n) => damping.worst(criteria::cap_level(m.omega_sp(), n, category, group)),

@@ -32,7 +32,7 @@ mod columns;
 pub mod criteria;
 mod verdict;
 
-pub use columns::{levels, LevelColumns, ModeColumns, NOT_JUDGED};
+pub use columns::{levels, levels_by_category, LevelColumns, ModeColumns, NOT_JUDGED};
 pub use criteria::{CapBand, ClassGroup, DampingBand, ModeMeasures, PhugoidRule};
 pub use verdict::{
     cap_verdict, damping_verdict, evaluate, n_alpha, n_alpha_of, phugoid_verdict, CapVerdict,

@@ -224,7 +224,13 @@ impl Grid {
             // Point p is at position p / stride of this axis' repeated sequence of values.
             let first = range.start / stride;
             let last = range.end.saturating_sub(1).max(range.start) / stride;
-            let values = (first..=last).map(|q| axis.value(q % axis.steps)).collect();
+            // Every value of the axis once where the range wraps around it, else the positions it covers.
+            let (first, values) = if last - first + 1 >= axis.steps {
+                (None, axis.values())
+            } else {
+                let values = (first..=last).map(|q| axis.value(q % axis.steps)).collect();
+                (Some(first), values)
+            };
             axes.push((stride, first, values));
             stride *= axis.steps;
         }
@@ -243,16 +249,21 @@ impl Grid {
 }
 
 /// The values of a grid's axes over a range of points ([`Grid::values_over`]): for each axis its stride
-/// (the points of the axes after it), the first position of the range and the values from there.
+/// (the points of the axes after it) and either all its values (`None`) or the first position of the
+/// range and the values from there.
 pub(crate) struct AxisValues {
-    axes: Vec<(usize, usize, Vec<f64>)>,
+    axes: Vec<(usize, Option<usize>, Vec<f64>)>,
 }
 
 impl AxisValues {
     /// [`Grid::point_into`] for a point of the range the values were taken over.
     pub(crate) fn point_into(&self, index: usize, out: &mut [f64]) {
         for ((stride, first, values), value) in self.axes.iter().zip(out.iter_mut()) {
-            *value = values[index / stride - first];
+            let q = index / stride;
+            *value = match first {
+                Some(first) => values[q - first],
+                None => values[q % values.len()],
+            };
         }
     }
 }

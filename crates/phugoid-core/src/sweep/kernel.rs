@@ -43,8 +43,9 @@ pub(super) fn block_eigenvalues(
         if group.is_empty() {
             continue;
         }
-        let mut base: [Vec<f64>; 8] = Default::default();
-        let mut extras: [Vec<f64>; 8] = Default::default();
+        let mut base: [Vec<f64>; 8] = std::array::from_fn(|_| Vec::with_capacity(group.len()));
+        let cap = if full { group.len() } else { 0 };
+        let mut extras: [Vec<f64>; 8] = std::array::from_fn(|_| Vec::with_capacity(cap));
         for (_, b, e) in &group {
             for k in 0..8 {
                 base[k].push(b[k]);

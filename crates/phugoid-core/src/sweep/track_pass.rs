@@ -8,7 +8,7 @@
 use super::eval::{fill_mode, fill_real_roots, Layout, Raw};
 use super::table::Status;
 use super::{track, Sweep};
-use crate::handling::{self, LevelColumns, ModeColumns, NOT_JUDGED};
+use crate::handling::{self, Category, ModeColumns, NOT_JUDGED};
 use crate::mode::Roots;
 use crate::units::ReferenceScales;
 use rayon::prelude::*;
@@ -194,8 +194,24 @@ impl TrackedModes {
                 smaller_real: Some(other),
             }
         }
+        let categories: Vec<Category> = layout.level_categories.iter().map(|(c, _)| *c).collect();
         let mut ph = vec![NOT_JUDGED; n];
-        let mut sp = vec![NOT_JUDGED; n];
+        let mut sp: Vec<Vec<u8>> = categories.iter().map(|_| vec![NOT_JUDGED; n]).collect();
+        let mut sp_out: Vec<&mut [u8]> = sp.iter_mut().map(Vec::as_mut_slice).collect();
+        // The columns are built here with equal lengths, one per category: the only errors cannot occur.
+        if handling::levels_by_category(
+            mode(&self.phugoid),
+            mode(&self.short_period),
+            n_alpha,
+            &categories,
+            sweep.spec().handling.class,
+            &mut ph,
+            &mut sp_out,
+        )
+        .is_err()
+        {
+            return;
+        }
         let code = |c: u8| {
             if c == NOT_JUDGED {
                 f64::NAN
@@ -203,30 +219,8 @@ impl TrackedModes {
                 f64::from(c)
             }
         };
-        for (k, (category, _)) in layout.level_categories.iter().enumerate() {
-            let out = LevelColumns {
-                phugoid: &mut ph,
-                short_period: &mut sp,
-            };
-            // The columns are built here with equal lengths: the only error `levels` has cannot occur.
-            if handling::levels(
-                mode(&self.phugoid),
-                mode(&self.short_period),
-                n_alpha,
-                *category,
-                sweep.spec().handling.class,
-                out,
-            )
-            .is_err()
-            {
-                continue;
-            }
-            if k == 0 {
-                for (cell, c) in levels[0].iter_mut().zip(&ph) {
-                    *cell = code(*c);
-                }
-            }
-            for (cell, c) in levels[1 + k].iter_mut().zip(&sp) {
+        for (column, codes) in levels.iter_mut().zip(std::iter::once(&ph).chain(&sp)) {
+            for (cell, c) in column.iter_mut().zip(codes) {
                 *cell = code(*c);
             }
         }

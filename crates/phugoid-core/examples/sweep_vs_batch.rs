@@ -4,7 +4,7 @@
 //! method, as `phugoid batch` calls them) on the models of the same grid points, laid out as columns.
 //!
 //! ```text
-//! cargo run --release --example sweep_vs_batch -- [--steps 1000x300] [--repeat 3] [--threads 2]
+//! cargo run --release -p phugoid-core --example sweep_vs_batch -- [--steps 1000x300] [--repeat 3] [--threads 2]
 //! ```
 //!
 //! The grid is airspeed (30-90 m/s) x C_M,alpha (-0.01 to -10, log) of the Results airplane, the grid of
