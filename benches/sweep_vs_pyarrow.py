@@ -76,7 +76,8 @@ def pyarrow_parquet(table, path, default):
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("--bin", default="target/release/phugoid")
+    # `--binary` as in batch_csv.py; `--bin` kept for the commands already written down.
+    p.add_argument("--binary", "--bin", dest="bin", default="target/release/phugoid")
     p.add_argument("--steps", type=int, default=1000)
     p.add_argument("--dir", default="target/bench")
     p.add_argument("--repeat", type=int, default=3)
