@@ -75,11 +75,12 @@ impl<T: Real> KernelInput<T> for [T; 8] {
     }
     #[inline(always)]
     fn valid(&self) -> T::Mask {
-        let mut valid = T::splat(0.0).lt(self[3]);
-        for v in self {
-            valid = valid & v.finite();
+        let zero = T::splat(0.0);
+        let mut sum = zero;
+        for &v in self {
+            sum = sum + v * zero;
         }
-        valid
+        zero.lt(self[3]) & !sum.ne(zero)
     }
 }
 
@@ -91,11 +92,12 @@ impl<T: Real> KernelInput<T> for FullInput<T> {
     #[inline(always)]
     fn valid(&self) -> T::Mask {
         let e = &self.e;
-        let mut valid = self.x.valid();
+        let zero = T::splat(0.0);
+        let mut sum = zero;
         for v in [e.rx_q, e.rz_q, e.rz_alpha_dot, e.rm_alpha_dot, e.sin, e.cos] {
-            valid = valid & v.finite();
+            sum = sum + v * zero;
         }
-        valid & (T::splat(1.0) - e.rz_alpha_dot).ne(T::splat(0.0))
+        self.x.valid() & !sum.ne(zero) & (T::splat(1.0) - e.rz_alpha_dot).ne(T::splat(0.0))
     }
 }
 
