@@ -201,20 +201,11 @@ pub(crate) fn singular_mass_matrix(field: &str, value: f64) -> InputError {
 /// climb or descent a trimmed case describes; truncation below 2e-19 relative, a few ulp of rounding);
 /// the library's `sin_cos` beyond.
 ///
-/// Why: the scalar solve and the batch both take the climb through this one function, so they see the
-/// same bits; and it is a fraction of the library call's cost, which dominated the batch's preparation of
-/// full-model columns.
+/// Why: the scalar solve and the batch both take the climb through one rule ([`sin_cos_lanes`], of which
+/// this is the one-lane case), so they see the same bits; and it is a fraction of the library call's cost.
 #[inline]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    if x == 0.0 {
-        return (0.0, 1.0);
-    }
-    if x.abs() <= std::f64::consts::FRAC_PI_4 {
-        let x2 = x * x;
-        (x * horner(&SIN, x2), horner(&COS, x2))
-    } else {
-        x.sin_cos()
-    }
+    sin_cos_lanes(x)
 }
 
 /// (-1)^k / (2k+1)!, through x^17 (17! is exact in f64).
@@ -244,7 +235,7 @@ const COS: [f64; 10] = [
     -1.0 / 6402373705728000.0,
 ];
 
-/// `sum c[k] x2^k` by Horner, highest power first (the one order [`sin_cos`] and [`sin_cos_lanes`] share).
+/// `sum c[k] x2^k` by Horner, highest power first (the one order of [`sin_cos_lanes`]' polynomials).
 #[inline(always)]
 fn horner<T: Real>(c: &[f64], x2: T) -> T {
     c.iter()
@@ -328,8 +319,6 @@ mod tests {
             let (s, c) = super::sin_cos_lanes(Lanes::<8>::load(g));
             for (l, &x) in g.iter().enumerate() {
                 let (s0, c0) = super::sin_cos(x);
-                let (s1, c1) = super::sin_cos_lanes(x);
-                assert_eq!((s1.to_bits(), c1.to_bits()), (s0.to_bits(), c0.to_bits()));
                 assert_eq!(
                     (s.0[l].to_bits(), c.0[l].to_bits()),
                     (s0.to_bits(), c0.to_bits()),

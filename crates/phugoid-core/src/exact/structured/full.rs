@@ -75,12 +75,7 @@ impl<T: Real> KernelInput<T> for [T; 8] {
     }
     #[inline(always)]
     fn valid(&self) -> T::Mask {
-        let zero = T::splat(0.0);
-        let mut sum = zero;
-        for &v in self {
-            sum = sum + v * zero;
-        }
-        zero.lt(self[3]) & !sum.ne(zero)
+        T::splat(0.0).lt(self[3]) & all_finite(self)
     }
 }
 
@@ -92,13 +87,18 @@ impl<T: Real> KernelInput<T> for FullInput<T> {
     #[inline(always)]
     fn valid(&self) -> T::Mask {
         let e = &self.e;
-        let zero = T::splat(0.0);
-        let mut sum = zero;
-        for v in [e.rx_q, e.rz_q, e.rz_alpha_dot, e.rm_alpha_dot, e.sin, e.cos] {
-            sum = sum + v * zero;
-        }
-        self.x.valid() & !sum.ne(zero) & (T::splat(1.0) - e.rz_alpha_dot).ne(T::splat(0.0))
+        let extras = [e.rx_q, e.rz_q, e.rz_alpha_dot, e.rm_alpha_dot, e.sin, e.cos];
+        self.x.valid() & all_finite(&extras) & (T::splat(1.0) - e.rz_alpha_dot).ne(T::splat(0.0))
     }
+}
+
+/// Every value finite, as one test: the sum of the values times zero is zero, and NaN exactly where a value
+/// is infinite or NaN. Why: one compare where a finiteness compare per value does not vectorize.
+#[inline(always)]
+fn all_finite<T: Real>(values: &[T]) -> T::Mask {
+    let zero = T::splat(0.0);
+    let sum = values.iter().fold(zero, |sum, &v| sum + v * zero);
+    !sum.ne(zero)
 }
 
 /// The monic quartic of the full model's 4x4 block (the formula of [`crate::longitudinal::quartic`]'s
