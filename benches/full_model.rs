@@ -105,6 +105,30 @@ fn once(which: &str) {
     let stats = batch::exact_phugoid(&view, out.output(vectors), &options).unwrap();
     black_box(&out.re);
     eprintln!("{which}: {stats:?}");
+    // `FULL_MODEL_REPEAT=N`: N more batches timed by the thread's time on a processor (the scheduler's
+    // account, /proc/thread-self/schedstat), which a machine shared with other work does not inflate as
+    // it does wall time.
+    let repeat: usize = std::env::var("FULL_MODEL_REPEAT")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    if repeat > 0 {
+        let start = on_cpu_ns();
+        for _ in 0..repeat {
+            batch::exact_phugoid(&view, out.output(vectors), &options).unwrap();
+            black_box(&out.re);
+        }
+        let ns = (on_cpu_ns() - start) as f64 / (repeat * points()) as f64;
+        println!("{which}: {ns:.2} ns/point on a processor ({repeat} batches)");
+    }
+}
+
+/// This thread's time on a processor so far, in ns (the first field of its schedstat).
+fn on_cpu_ns() -> u64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse().ok())
+        .expect("/proc/thread-self/schedstat (Linux) gives the time on a processor")
 }
 
 criterion_group!(benches, bench);
