@@ -188,7 +188,7 @@ fn kernel_pass_inline<S: Source>(
     let mut retry: Vec<(usize, [f64; 2])> = Vec::new();
     let no_resume = [Lanes([0.0; LANES]); 2];
     for i0 in (0..full).step_by(LANES) {
-        let x: S::In<Lanes<LANES>> = cols.input(&At(i0));
+        let x = cols.kernel_input::<LANES, _>(&At(i0));
         let k = lane_stage(polish_sp, Stage::Fast, &x, &no_resume);
         write_group(
             i0,
@@ -206,7 +206,7 @@ fn kernel_pass_inline<S: Source>(
         let points = std::mem::take(&mut retry);
         let gathered = points.len() - points.len() % LANES;
         for g in points[..gathered].chunks_exact(LANES) {
-            let x: S::In<Lanes<LANES>> = cols.input(&Gather(g));
+            let x = cols.kernel_input::<LANES, _>(&Gather(g));
             let resume = std::array::from_fn(|j| Lanes(std::array::from_fn(|l| g[l].1[j])));
             let k = lane_stage(polish_sp, stage, &x, &resume);
             for (l, &(i, _)) in g.iter().enumerate() {

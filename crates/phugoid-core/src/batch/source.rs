@@ -3,11 +3,11 @@
 
 use super::DerivativeColumns;
 use crate::exact::point::Point;
-use crate::exact::structured::{plus, Extras, FullInput, KernelInput, VectorInput};
+use crate::exact::structured::{plus, Extras, FullInput, KernelInput, Prepared, VectorInput};
 use crate::longitudinal::derivatives::sin_cos_lanes;
 use crate::longitudinal::FullDerivatives;
 use crate::sensitivity::eigen::GradientInput;
-use crate::simd::{Lanes, Real, VectorGroup};
+use crate::simd::{LaneMask, Lanes, Real, VectorGroup};
 use crate::Derivatives;
 
 /// How one value of a column is read for a lane group or a point.
@@ -45,6 +45,25 @@ impl<const L: usize> Fetch<Lanes<L>> for Gather<'_> {
     }
 }
 
+/// A lane group's fetch read in parts: the part of its lanes from `start` on.
+pub(super) trait Part {
+    fn part(&self, start: usize) -> Self;
+}
+
+impl Part for At {
+    #[inline(always)]
+    fn part(&self, start: usize) -> Self {
+        At(self.0 + start)
+    }
+}
+
+impl Part for Gather<'_> {
+    #[inline(always)]
+    fn part(&self, start: usize) -> Self {
+        Gather(&self.0[start..])
+    }
+}
+
 /// One point.
 pub(super) struct One(pub usize);
 
@@ -61,10 +80,16 @@ pub(super) trait Source: Sync {
     type In<T: Real>: KernelInput<T> + VectorInput<T> + GradientInput<T>;
     /// A point as the later tiers take it.
     type Point: Point;
+    /// A lane group as the kernel pass takes it.
+    type KernelIn<const L: usize>: KernelInput<Lanes<L>>;
     /// Number of points.
     fn len(&self) -> usize;
     /// The input `f` reads.
     fn input<T: Real, F: Fetch<T>>(&self, f: &F) -> Self::In<T>;
+    /// The kernel pass's input for the lane group `f` reads.
+    fn kernel_input<const L: usize, F>(&self, f: &F) -> Self::KernelIn<L>
+    where
+        F: Part + Fetch<Lanes<L>> + Fetch<Lanes<PREPARED_LANES>>;
     /// Point `i`.
     fn point(&self, i: usize) -> Self::Point;
 }
@@ -72,10 +97,19 @@ pub(super) trait Source: Sync {
 /// Eq. (1): the eight columns as they are (today's arithmetic).
 impl Source for DerivativeColumns<'_> {
     type In<T: Real> = [T; 8];
+    type KernelIn<const L: usize> = [Lanes<L>; 8];
     type Point = Derivatives;
     #[inline(always)]
     fn len(&self) -> usize {
         DerivativeColumns::len(self)
+    }
+    /// The eight inputs themselves: the kernel forms Eq. (1)'s quartic in registers.
+    #[inline(always)]
+    fn kernel_input<const L: usize, F>(&self, f: &F) -> [Lanes<L>; 8]
+    where
+        F: Part + Fetch<Lanes<L>> + Fetch<Lanes<PREPARED_LANES>>,
+    {
+        self.input(f)
     }
     #[inline(always)]
     fn input<T: Real, F: Fetch<T>>(&self, f: &F) -> [T; 8] {
@@ -98,6 +132,13 @@ impl Source for DerivativeColumns<'_> {
     }
 }
 
+/// Points whose full-model quartic is formed side by side ahead of the kernel ([`Source::kernel_input`]).
+///
+/// Why fewer than the kernel's lane group: the fourteen inputs of a group of 16, two AVX-512 registers
+/// each, do not fit the registers beside the quartic's temporaries (a third of the kernel's samples were
+/// on spilled operands); a group of 8 does.
+pub(super) const PREPARED_LANES: usize = 8;
+
 /// The full model's columns of a chunk, read as they are: each point's effective R_x, R_z, R_M
 /// ([`FullDerivatives::effective`]'s [`plus`]) and the sine and cosine of its climb angle
 /// ([`FullDerivatives::climb_sin_cos`], lane-wise by [`sin_cos_lanes`]) are formed where the
@@ -115,10 +156,30 @@ impl<'a> FullChunk<'a> {
 
 impl Source for FullChunk<'_> {
     type In<T: Real> = FullInput<T>;
+    type KernelIn<const L: usize> = Prepared<Lanes<L>>;
     type Point = FullDerivatives;
     #[inline(always)]
     fn len(&self) -> usize {
         self.0.len()
+    }
+    /// The quartic and validity of the lane group, formed [`PREPARED_LANES`] points at a time.
+    #[inline(always)]
+    fn kernel_input<const L: usize, F>(&self, f: &F) -> Prepared<Lanes<L>>
+    where
+        F: Part + Fetch<Lanes<L>> + Fetch<Lanes<PREPARED_LANES>>,
+    {
+        const { assert!(L.is_multiple_of(PREPARED_LANES)) };
+        let mut c = [Lanes([0.0; L]); 4];
+        let mut valid = LaneMask([0; L]);
+        for start in (0..L).step_by(PREPARED_LANES) {
+            let x: FullInput<Lanes<PREPARED_LANES>> = self.input(&f.part(start));
+            let part = start..start + PREPARED_LANES;
+            for (ck, qk) in c.iter_mut().zip(x.quartic()) {
+                ck.0[part.clone()].copy_from_slice(&qk.0);
+            }
+            valid.0[part].copy_from_slice(&x.valid().0);
+        }
+        Prepared { c, valid }
     }
     #[inline(always)]
     fn input<T: Real, F: Fetch<T>>(&self, f: &F) -> FullInput<T> {

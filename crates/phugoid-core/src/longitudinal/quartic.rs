@@ -16,9 +16,9 @@
 //! m c0 = R_g [C (R_z R_M,alpha - R_M R_z,alpha) + S (R_M R_x,alpha - R_M,alpha R_x)]
 //! ```
 //!
-//! (`ad` for alphadot). The first line of each is the quartic of Eq. (1) (`exact::structured`'s), evaluated
-//! in the same order, and every new term is added so that where it is zero the coefficient is that one bit
-//! for bit. R_M,alphadot does not enter c0: the static balance does not see alpha-dot.
+//! (`ad` for alphadot). The first line of each is the quartic of Eq. (1) (`exact::structured`'s); a point
+//! whose new terms are all zero gets that quartic itself, bit for bit. R_M,alphadot does not enter c0: the
+//! static balance does not see alpha-dot.
 
 use super::derivatives::FullDerivatives;
 use crate::exact::structured::{full_quartic_lanes, FullInput};

@@ -23,7 +23,7 @@ mod avx512;
 mod lanes;
 mod streaming;
 
-pub(crate) use lanes::Lanes;
+pub(crate) use lanes::{LaneMask, Lanes};
 pub(crate) use streaming::BlockWriter;
 
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};

@@ -3,9 +3,8 @@
 //!
 //! The kernel and the polished tier see a point only through its quartic `[c3, c2, c1, c0]` and whether it
 //! is valid ([`KernelInput`]); the eigenvector formula through [`VectorInput`]. The full model's quartic is
-//! that of [`crate::longitudinal::quartic`] (this is its one implementation): the paper's arithmetic with
-//! each new term added where it is non-zero ([`plus`]), so that a point whose new terms are zero gets the
-//! paper's coefficients bit for bit.
+//! that of [`crate::longitudinal::quartic`] (this is its one implementation): Eq. (1)'s quartic where every
+//! new term of a point is zero (the paper's coefficients bit for bit), the full formula elsewhere.
 
 use super::quartic::quartic_lanes;
 use crate::longitudinal::FullDerivatives;
@@ -67,6 +66,26 @@ pub(crate) trait KernelInput<T: Real> {
     fn valid(&self) -> T::Mask;
 }
 
+/// A point's quartic and validity formed ahead of the kernel, which then needs only these: the kernel pass's
+/// input where forming them from the point's inputs takes more registers than a lane group of the kernel
+/// has beside them (the full model's fourteen inputs; [`crate::batch`] forms them in smaller groups).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Prepared<T: Real> {
+    pub c: [T; 4],
+    pub valid: T::Mask,
+}
+
+impl<T: Real> KernelInput<T> for Prepared<T> {
+    #[inline(always)]
+    fn quartic(&self) -> [T; 4] {
+        self.c
+    }
+    #[inline(always)]
+    fn valid(&self) -> T::Mask {
+        self.valid
+    }
+}
+
 /// The paper's eight derivatives, [`crate::Derivatives::to_array`].
 impl<T: Real> KernelInput<T> for [T; 8] {
     #[inline(always)]
@@ -102,33 +121,55 @@ fn all_finite<T: Real>(values: &[T]) -> T::Mask {
 }
 
 /// The monic quartic of the full model's 4x4 block (the formula of [`crate::longitudinal::quartic`]'s
-/// documentation), lane-wise: the first line of each coefficient is Eq. (1)'s, in the same order, and each
-/// new term is added by [`plus`].
+/// documentation), lane-wise: Eq. (1)'s coefficients ([`quartic_lanes`]) in every lane whose new terms
+/// are all zero, the full formula elsewhere.
+///
+/// Why a choice per lane, not each new term added where it is non-zero: the paper's bits are what a point
+/// without new terms must get, and one test of all its new terms costs less than a test per term.
 #[inline(always)]
 pub(crate) fn full_quartic_lanes<T: Real>(f: &FullInput<T>) -> [T; 4] {
+    let full = full_formula(f);
+    let e = &f.e;
+    let one = T::splat(1.0);
+    // Zero exactly where every new term is zero (and NaN where one is NaN: the full formula's lane).
+    let new_terms = e.rx_q.abs()
+        + e.rz_q.abs()
+        + e.rz_alpha_dot.abs()
+        + e.rm_alpha_dot.abs()
+        + e.sin.abs()
+        + (e.cos - one).abs();
+    let has_new_terms = new_terms.ne(T::splat(0.0));
+    if T::all(has_new_terms) {
+        return full;
+    }
+    let paper = quartic_lanes(&f.x);
+    std::array::from_fn(|k| T::select(has_new_terms, full[k], paper[k]))
+}
+
+/// The full model's quartic by its formula, each coefficient Eq. (1)'s first line in the same order and
+/// the new terms added.
+#[inline(always)]
+fn full_formula<T: Real>(f: &FullInput<T>) -> [T; 4] {
     let [rx, rz, rm, rg, rxa, rza, rma, rmq] = f.x;
     let e = &f.e;
     let (rxq, rzq, rzad, rmad) = (e.rx_q, e.rz_q, e.rz_alpha_dot, e.rm_alpha_dot);
     let (sin, cos) = (e.sin, e.cos);
     let one = T::splat(1.0);
     let m = one - rzad;
-    let z = plus(one, rzq);
+    let z = one + rzq;
     let s = rza + rmq;
     let p = rza * rmq - rma;
 
-    let c3 = plus(plus(-(s + rx), rzad * (rx + rmq)), -(rmad * z));
-    let c2 = p + rx * s - rxa * rz;
-    let c2 = plus(c2, -(rzad * rx * rmq));
-    let c2 = plus(c2, -(rzq * rma));
-    let c2 = plus(c2, -(m * rxq * rm));
-    let c2 = plus(c2, rmad * (rx * z - rxq * rz + rg * sin));
-    let c1 = -rx * p + rxa * (rz * rmq - rm) + rg * (cos * m * rm);
-    let c1 = plus(c1, rzq * (rx * rma - rxa * rm));
-    let c1 = plus(c1, rxq * (rza * rm - rz * rma));
-    let c1 = plus(c1, rg * (cos * rmad * rz + sin * (rma - rmad * rx)));
-    let c0 = rg * plus(cos * (rz * rma - rm * rza), sin * (rm * rxa - rma * rx));
-    // One division per point: `1 / m` is 1 exactly where R_z,alphadot is zero, so Eq. (1)'s coefficients
-    // stay bit for bit.
+    let c3 = -(s + rx) + rzad * (rx + rmq) - rmad * z;
+    let c2 = p + rx * s - rxa * rz - rzad * rx * rmq - rzq * rma - m * rxq * rm
+        + rmad * (rx * z - rxq * rz + rg * sin);
+    let c1 = -rx * p
+        + rxa * (rz * rmq - rm)
+        + rg * (cos * m * rm)
+        + rzq * (rx * rma - rxa * rm)
+        + rxq * (rza * rm - rz * rma)
+        + rg * (cos * rmad * rz + sin * (rma - rmad * rx));
+    let c0 = rg * (cos * (rz * rma - rm * rza) + sin * (rm * rxa - rma * rx));
     let inv_m = one / m;
     [c3 * inv_m, c2 * inv_m, c1 * inv_m, c0 * inv_m]
 }

@@ -78,7 +78,9 @@ mod quartic;
 mod vector;
 
 pub use fallback::Fallback;
-pub(crate) use full::{full_quartic_lanes, plus, Extras, FullInput, KernelInput, VectorInput};
+pub(crate) use full::{
+    full_quartic_lanes, plus, Extras, FullInput, KernelInput, Prepared, VectorInput,
+};
 pub(crate) use kernel::{kernel, kernel_from, kernel_stage, KernelRoots, Stage};
 pub use polished::{
     bairstow, block_eigenvalues, full_polished_roots, polished_roots, solve_polished,
