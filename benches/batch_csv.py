@@ -12,7 +12,8 @@ comparison.
 With `--formats parquet`: the same table written as Parquet by pyarrow (`pyarrow.parquet.write_table`,
 pyarrow's defaults), `phugoid batch IN.parquet -o OUT.parquet`, against pyarrow reading the same input
 (`read_table`) and writing the program's own output table (read back beforehand, not timed) with the CLI's
-settings: Snappy, dictionary encoding only for the text column (`name`).
+settings: Snappy, dictionary encoding for the columns the program's output dictionary-encodes (none here: the
+carried `name` column is all distinct, which the program writes PLAIN).
 
     python3 benches/batch_csv.py [--rows 1e6,2e6] [--pyarrow-max-rows 2e6] [--repeat 2] [--formats csv,parquet]
         [--binary target/release/phugoid] [--dir target/batch-bench] [--limit-mb N]
@@ -92,7 +93,7 @@ def run_measured(argv, limit_mb=None):
     return wall, peak / 1024, cpu
 
 
-def pyarrow_time(fmt, inp, out_table, tmp):
+def pyarrow_time(fmt, inp, out_table, tmp, dictionary=None):
     import pyarrow.csv as pc
     import pyarrow.parquet as pq
 
@@ -102,8 +103,7 @@ def pyarrow_time(fmt, inp, out_table, tmp):
         pc.write_csv(out_table, tmp)
     else:
         pq.read_table(inp)
-        text = [f.name for f in out_table.schema if f.type == "string"]
-        pq.write_table(out_table, tmp, compression="snappy", use_dictionary=text)
+        pq.write_table(out_table, tmp, compression="snappy", use_dictionary=dictionary)
     return time.perf_counter() - start, time.process_time() - cpu
 
 
@@ -112,6 +112,16 @@ def read_output(fmt, path):
     import pyarrow.parquet as pq
 
     return pc.read_csv(path) if fmt == "csv" else pq.read_table(path)
+
+
+def dictionary_columns(path):
+    """The columns the program's Parquet output dictionary-encodes (in its first row group): pyarrow is
+    given the same."""
+    import pyarrow.parquet as pq
+
+    meta = pq.ParquetFile(path).metadata
+    group = meta.row_group(0)
+    return [group.column(j).path_in_schema for j in range(meta.num_columns) if group.column(j).has_dictionary_page]
 
 
 def generate_parquet(path, csv_path):
@@ -157,7 +167,8 @@ def main():
             if rows <= pa_max:
                 table = read_output(fmt, out)
                 tmp = os.path.join(a.dir, f"pyarrow-{rows}.{fmt}")
-                t, t_cpu = min(pyarrow_time(fmt, inp, table, tmp) for _ in range(a.repeat))
+                dictionary = dictionary_columns(out) if fmt == "parquet" else None
+                t, t_cpu = min(pyarrow_time(fmt, inp, table, tmp, dictionary) for _ in range(a.repeat))
                 del table
                 os.remove(tmp)
                 pa_cell, ratio = f"{t:.2f} s ({t_cpu:.2f})", f"{wall / t:.2f} ({cpu / t_cpu:.2f})"

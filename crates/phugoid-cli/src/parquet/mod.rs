@@ -23,7 +23,9 @@
 //! Arrow array, cast and IPC crates to every build (CI's included) for nothing the CLI uses. Snappy is the
 //! one codec compiled in (a small pure-Rust crate) and every column is Snappy-compressed, as pyarrow does
 //! by default: it halves a sweep's file. Numeric columns are written PLAIN (a dictionary of distinct
-//! doubles only grows the file), status and text columns dictionary-encoded (a handful of distinct names).
+//! doubles only grows the file), status columns dictionary-encoded (a handful of distinct names), text
+//! columns dictionary-encoded in a row group whose cells repeat and PLAIN where they are nearly all
+//! distinct (a name per row: the dictionary would hold every cell and cost a hash of each).
 //! A row group's columns are encoded in parallel into memory, then appended in order. The measured build
 //! time and file sizes are in `benches/README.md`.
 
@@ -56,7 +58,7 @@ pub enum Kind {
     Flag,
     /// The core's status names: STRING, dictionary-encoded.
     Status,
-    /// Carried-through text: STRING, nullable.
+    /// Carried-through text: STRING, nullable; dictionary-encoded where its cells repeat.
     Text,
 }
 

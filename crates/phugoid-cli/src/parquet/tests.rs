@@ -291,3 +291,40 @@ fn chunks_read_the_rows_in_order_within_row_groups() {
     assert_eq!(rows, whole);
     assert_eq!(chunks.rows_read(), 5);
 }
+
+/// A text column chunk gets a dictionary where its cells repeat, and is written PLAIN where they are
+/// nearly all distinct; either way the cells read back as written.
+#[test]
+fn text_is_dictionary_encoded_only_where_its_cells_repeat() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("t.parquet");
+    let fields = vec![Field::new("note", Kind::Text, "", "")];
+    let distinct: Vec<String> = (0..3000).map(|i| format!("a{i}")).collect();
+    let repeated: Vec<String> = (0..3000).map(|i| format!("b{}", i % 7)).collect();
+    let mut w = TableWriter::create(&path, &fields, &[]).unwrap();
+    for cells in [&distinct, &repeated] {
+        let text: Vec<&str> = cells.iter().map(String::as_str).collect();
+        w.write(&[Cells::Text(&text)]).unwrap();
+    }
+    w.finish().unwrap();
+    let r = parquet::file::serialized_reader::SerializedFileReader::new(
+        std::fs::File::open(&path).unwrap(),
+    )
+    .unwrap();
+    let dictionary = |g: usize| {
+        r.metadata()
+            .row_group(g)
+            .column(0)
+            .dictionary_page_offset()
+            .is_some()
+    };
+    assert_eq!((dictionary(0), dictionary(1)), (false, true));
+    let table = TableReader::open(&path).unwrap();
+    for (g, cells) in [&distinct, &repeated].into_iter().enumerate() {
+        let Values::Text(read) = &table.row_group(g).unwrap()[0] else {
+            panic!("text expected")
+        };
+        let read: Vec<&str> = read.iter().map(|c| c.as_ref().unwrap().as_str()).collect();
+        assert_eq!(read, cells.iter().map(String::as_str).collect::<Vec<_>>());
+    }
+}

@@ -29,6 +29,9 @@ pub struct TableWriter {
     kinds: Vec<Kind>,
     names: Vec<String>,
     writer: SerializedFileWriter<BufWriter<File>>,
+    /// The file's properties with the text columns' dictionaries off: a text column chunk whose cells
+    /// hardly repeat is written with these ([`repeats`]).
+    plain_text: WriterPropertiesPtr,
     /// Declared after `writer`: the temporary file outlives the handle writing into it.
     pending: PendingFile,
 }
@@ -97,16 +100,26 @@ impl TableWriter {
             )
             .build()
             .map_err(|e| fail(&e))?;
-        let mut props = WriterProperties::builder()
-            .set_compression(Compression::SNAPPY)
-            .set_dictionary_enabled(false)
-            .set_key_value_metadata(Some(key_values(fields, header)?));
-        for f in fields {
-            if matches!(f.kind, Kind::Status | Kind::Text) {
-                props =
-                    props.set_column_dictionary_enabled(ColumnPath::from(f.name.as_str()), true);
+        let builder = |text_dictionary: bool| {
+            let mut props = WriterProperties::builder()
+                .set_compression(Compression::SNAPPY)
+                .set_dictionary_enabled(false)
+                .set_key_value_metadata(Some(key_values(fields, header)?));
+            for f in fields {
+                let dictionary = match f.kind {
+                    Kind::Status => true,
+                    Kind::Text => text_dictionary,
+                    _ => false,
+                };
+                if dictionary {
+                    props = props
+                        .set_column_dictionary_enabled(ColumnPath::from(f.name.as_str()), true);
+                }
             }
-        }
+            Ok::<_, UserError>(props)
+        };
+        let props = builder(true)?;
+        let plain_text = Arc::new(builder(false)?.build());
         let pending = PendingFile::beside(target, ".parquet")?;
         let file = pending.file.as_file().try_clone().map_err(|e| fail(&e))?;
         let writer = SerializedFileWriter::new(
@@ -120,6 +133,7 @@ impl TableWriter {
             kinds: fields.iter().map(|f| f.kind).collect(),
             names: fields.iter().map(|f| f.name.clone()).collect(),
             writer,
+            plain_text,
             pending,
         })
     }
@@ -157,7 +171,13 @@ impl TableWriter {
         let encoded: Vec<parquet::errors::Result<(Bytes, ColumnCloseResult)>> = columns
             .par_iter()
             .enumerate()
-            .map(|(j, cells)| encode(cells, schema.column(j), props.clone()))
+            .map(|(j, cells)| {
+                let props = match repeats(cells) {
+                    Some(false) => &self.plain_text,
+                    _ => props,
+                };
+                encode(cells, schema.column(j), props.clone())
+            })
             .collect();
         let mut group = self
             .writer
@@ -188,6 +208,36 @@ impl TableWriter {
         drop(file);
         pending.commit(&target)
     }
+}
+
+/// Cells sampled by [`repeats`].
+const SAMPLE: usize = 1024;
+
+/// Whether a text column's cells repeat enough for a dictionary to pay (`None` for other columns): a
+/// dictionary of cells that are nearly all distinct (names, identifiers) stores every cell once in it
+/// and once more as an index, and costs a hash of every cell. Decided per chunk from its first
+/// [`SAMPLE`] cells: a dictionary where at most nine in ten of them are distinct.
+fn repeats(cells: &Cells) -> Option<bool> {
+    let sample: Vec<&[u8]> = match cells {
+        Cells::Text(v) => v
+            .iter()
+            .filter(|s| !s.is_empty())
+            .take(SAMPLE)
+            .map(|s| s.as_bytes())
+            .collect(),
+        Cells::Utf8(v) => v
+            .iter()
+            .flatten()
+            .take(SAMPLE)
+            .map(|s| s.bytes().data())
+            .collect(),
+        _ => return None,
+    };
+    let distinct = sample
+        .iter()
+        .collect::<std::collections::HashSet<_>>()
+        .len();
+    Some(10 * distinct <= 9 * sample.len())
 }
 
 /// The error of writing `target`.
