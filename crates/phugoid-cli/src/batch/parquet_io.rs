@@ -9,7 +9,7 @@ use super::header::Header;
 use super::{Sink, Source};
 use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Utf8, Values};
 use crate::UserError;
-use phugoid_core::{Method, Model};
+use phugoid_core::{Method, Model, Status};
 use rayon::prelude::*;
 use std::path::Path;
 
@@ -166,37 +166,57 @@ impl ParquetSink {
         self.writer.finish()
     }
 
-    /// Write a chunk: `input` holds its input columns, then the results follow.
-    fn write_evaluated<R>(
+    /// Write a chunk: `input` holds its input columns, then the results follow: each method's
+    /// eigenvalue where [`Evaluated::eigenvalue`] reports one (null elsewhere), the flags where
+    /// [`Evaluated::exact_flags`] does, built as the column writer takes them (the given values and
+    /// each row's definition level), the columns in parallel.
+    fn write_evaluated<R: Sync>(
         &mut self,
         chunk: &Evaluated<R>,
         input: Vec<Cells>,
     ) -> Result<(), UserError> {
         let n = chunk.good.len();
         let exact = chunk.exact()?;
-        let results: Vec<[Vec<f64>; 2]> = (0..chunk.results.len())
-            .map(|k| {
-                let (re, im) = (0..n)
-                    .map(|i| chunk.eigenvalue(k, i).unwrap_or((f64::NAN, f64::NAN)))
-                    .unzip();
-                [re, im]
-            })
+        // Row by row as [`Evaluated::eigenvalue`] reports, over the columns' slices; a NaN is null as in
+        // the CSV output's empty cell (a reported eigenvalue is finite: this keeps the rule of
+        // [`Cells::Real`] without relying on it).
+        let oscillatory_code = Status::Oscillatory.code();
+        let part = |c: usize| {
+            let mc = &chunk.results[c / 2];
+            let source = if c.is_multiple_of(2) { &mc.re } else { &mc.im };
+            let mut levels = Vec::with_capacity(n);
+            let mut values = Vec::with_capacity(n);
+            for ((&good, &status), &x) in chunk.good.iter().zip(&mc.status).zip(source) {
+                let given = good && status == oscillatory_code && !x.is_nan();
+                levels.push(i16::from(given));
+                if given {
+                    values.push(x);
+                }
+            }
+            (values, levels)
+        };
+        let results: Vec<(Vec<f64>, Vec<i16>)> = (0..2 * chunk.results.len())
+            .into_par_iter()
+            .map(part)
             .collect();
-        let flag = |b: bool| if b { 1.0 } else { 0.0 };
-        let (oscillatory, divergent): (Vec<f64>, Vec<f64>) = (0..n)
-            .map(|i| {
-                chunk
-                    .exact_flags(exact, i)
-                    .map_or((f64::NAN, f64::NAN), |(o, d)| (flag(o), flag(d)))
-            })
-            .unzip();
-        let mut cells = input;
-        for [re, im] in &results {
-            cells.push(Cells::Real(re));
-            cells.push(Cells::Real(im));
+        let mut flag_levels = Vec::with_capacity(n);
+        let (mut oscillatory, mut divergent) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for i in 0..n {
+            let flags = chunk.exact_flags(exact, i);
+            flag_levels.push(i16::from(flags.is_some()));
+            if let Some((o, d)) = flags {
+                oscillatory.push(o);
+                divergent.push(d);
+            }
         }
-        cells.push(Cells::Flag(&oscillatory));
-        cells.push(Cells::Flag(&divergent));
+        let mut cells = input;
+        cells.extend(
+            results
+                .iter()
+                .map(|(v, levels)| Cells::RealLevels(v, levels)),
+        );
+        cells.push(Cells::FlagLevels(&oscillatory, &flag_levels));
+        cells.push(Cells::FlagLevels(&divergent, &flag_levels));
         self.writer.write(&cells)
     }
 }

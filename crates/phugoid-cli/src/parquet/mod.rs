@@ -105,6 +105,11 @@ pub enum Cells<'a> {
     Nullable(&'a [Option<f64>]),
     /// Flags as the core stores them: NaN null, `0.0` false, anything else true.
     Flag(&'a [f64]),
+    /// Real values of the given cells only, with each row's definition level (`1` given, `0` null):
+    /// what the column writer takes, built without a pass over NaN placeholders.
+    RealLevels(&'a [f64], &'a [i16]),
+    /// Flags of the given cells only, with each row's definition level (`1` given, `0` null).
+    FlagLevels(&'a [bool], &'a [i16]),
     /// Integers; `None` is null.
     Integer(&'a [Option<i64>]),
     /// Statuses, written by name.
@@ -128,6 +133,7 @@ impl<'a> Cells<'a> {
     pub fn len(&self) -> usize {
         match self {
             Cells::Real(v) | Cells::Flag(v) => v.len(),
+            Cells::RealLevels(_, levels) | Cells::FlagLevels(_, levels) => levels.len(),
             Cells::Nullable(v) => v.len(),
             Cells::Integer(v) => v.len(),
             Cells::Status(v) => v.len(),
@@ -144,8 +150,8 @@ impl<'a> Cells<'a> {
     /// The kind of column these cells fill.
     pub fn kind(&self) -> Kind {
         match self {
-            Cells::Real(_) | Cells::Nullable(_) => Kind::Real,
-            Cells::Flag(_) => Kind::Flag,
+            Cells::Real(_) | Cells::Nullable(_) | Cells::RealLevels(..) => Kind::Real,
+            Cells::Flag(_) | Cells::FlagLevels(..) => Kind::Flag,
             Cells::Integer(_) => Kind::Integer,
             Cells::Status(_) => Kind::Status,
             Cells::Text(_) | Cells::Utf8(_) => Kind::Text,

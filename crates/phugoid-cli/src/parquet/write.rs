@@ -276,6 +276,12 @@ fn encode(
                 }
                 w.write_batch(&values, Some(&def), None)?;
             }
+            (Cells::RealLevels(v, levels), ColumnWriter::DoubleColumnWriter(w)) => {
+                w.write_batch(v, Some(levels), None)?;
+            }
+            (Cells::FlagLevels(v, levels), ColumnWriter::BoolColumnWriter(w)) => {
+                w.write_batch(v, Some(levels), None)?;
+            }
             (Cells::Nullable(v), ColumnWriter::DoubleColumnWriter(w)) => {
                 let values: Vec<f64> = v.iter().flatten().copied().collect();
                 def.extend(v.iter().map(|x| i16::from(x.is_some())));
