@@ -252,7 +252,9 @@ fn encode(
     descr: ColumnDescPtr,
     props: WriterPropertiesPtr,
 ) -> parquet::errors::Result<(Bytes, ColumnCloseResult)> {
-    let mut sink = TrackedWrite::new(Vec::new());
+    // Room for the chunk as encoded (compression does not grow these pages by more than the slack), so
+    // that the buffer is not grown and copied page after page.
+    let mut sink = TrackedWrite::new(Vec::with_capacity(encoded_size(cells) + (64 << 10)));
     let close = {
         let pages = Box::new(SerializedPageWriter::new(&mut sink));
         let mut writer = get_column_writer(descr, props, pages);
@@ -349,6 +351,19 @@ fn encode(
         writer.close()?
     };
     Ok((Bytes::from(sink.into_inner()?), close))
+}
+
+/// The PLAIN size of `cells`' values in bytes (a text cell with its 4-byte length), an upper bound of a
+/// chunk's encoded size but for the pages' headers and levels.
+fn encoded_size(cells: &Cells) -> usize {
+    let n = cells.len();
+    match cells {
+        Cells::Real(_) | Cells::Nullable(_) | Cells::RealLevels(..) | Cells::Integer(_) => 8 * n,
+        Cells::Flag(_) | Cells::FlagLevels(..) => n.div_ceil(8),
+        Cells::Status(_) => n,
+        Cells::Text(v) => v.iter().map(|s| s.len() + 4).sum(),
+        Cells::Utf8(v) => v.iter().flatten().map(|s| s.bytes().len() + 4).sum(),
+    }
 }
 
 /// The physical type a column writer writes, for messages.
