@@ -27,6 +27,10 @@ pub struct PendingFile {
     /// The file.
     pub file: tempfile::NamedTempFile,
     registration: Registration,
+    /// The flush to disk running behind the writing ([`PendingFile::sync_behind`]), and the first error
+    /// one of them met.
+    behind: Option<std::thread::JoinHandle<std::io::Result<()>>>,
+    behind_error: Option<std::io::Error>,
 }
 
 /// Unregisters its path from the interrupt handler when dropped.
@@ -67,14 +71,46 @@ impl PendingFile {
         Ok(Self {
             file,
             registration: Registration(path),
+            behind: None,
+            behind_error: None,
         })
     }
 
+    /// Start flushing what has been written so far to disk, on a thread of its own, unless such a flush
+    /// is still running: the disk writes then overlap the rest of the work, and [`PendingFile::commit`]'s
+    /// final flush waits only for what came after. Its error, if any, is [`PendingFile::commit`]'s.
+    pub fn sync_behind(&mut self) {
+        if self.behind.as_ref().is_some_and(|h| !h.is_finished()) {
+            return;
+        }
+        self.join_behind();
+        // Without a second handle the final flush does it all.
+        if let Ok(file) = self.file.as_file().try_clone() {
+            self.behind = Some(std::thread::spawn(move || file.sync_data()));
+        }
+    }
+
+    /// Wait for the flush running behind, keeping its error.
+    fn join_behind(&mut self) {
+        if let Some(h) = self.behind.take() {
+            let result = h
+                .join()
+                .unwrap_or_else(|_| Err(std::io::Error::other("the flush to disk failed")));
+            if let Err(e) = result {
+                self.behind_error.get_or_insert(e);
+            }
+        }
+    }
+
     /// Give it the target's permissions, flush it to disk and rename it over `target`.
-    pub fn commit(self, target: &Path) -> Result<(), UserError> {
+    pub fn commit(mut self, target: &Path) -> Result<(), UserError> {
         let err = |e: &dyn std::fmt::Display| {
             UserError(format!("cannot write {}: {e}", target.display()))
         };
+        self.join_behind();
+        if let Some(e) = self.behind_error.take() {
+            return Err(err(&e));
+        }
         // A device or pipe (`/dev/null`) is written into, never renamed over.
         if is_device_or_pipe(target) {
             let mut src = std::fs::File::open(self.file.path()).map_err(|e| err(&e))?;
@@ -87,7 +123,9 @@ impl PendingFile {
         }
         set_output_mode(self.file.as_file(), target)?;
         self.file.as_file().sync_all().map_err(|e| err(&e))?;
-        let Self { file, registration } = self;
+        let Self {
+            file, registration, ..
+        } = self;
         let result = file.persist(target).map(|_| ()).map_err(|e| err(&e.error));
         drop(registration);
         result
@@ -302,6 +340,25 @@ mod tests {
             pending.file.path().parent(),
             Some(std::env::temp_dir().as_path())
         );
+    }
+
+    /// Flushes behind the writing, while more is written, leave the committed file whole and in order,
+    /// and nothing beside it.
+    #[test]
+    fn flushes_behind_the_writing_leave_the_whole_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("t.bin");
+        let mut pending = PendingFile::beside(&target, ".bin").unwrap();
+        let mut expected = Vec::new();
+        for k in 0..50u32 {
+            let piece: Vec<u8> = (0..100_000u32).map(|i| (i * 7 + k) as u8).collect();
+            pending.file.as_file_mut().write_all(&piece).unwrap();
+            expected.extend_from_slice(&piece);
+            pending.sync_behind();
+        }
+        pending.commit(&target).unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), expected);
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
     }
 
     /// Content past the memory limit moves to the temporary file and comes back whole, in order.

@@ -1,5 +1,6 @@
 //! Writing a Parquet table chunk by chunk: one row group per chunk, into a temporary file beside the
-//! target, renamed over it by [`TableWriter::finish`]. Dropped before that (an error, a panic), the
+//! target, flushed to disk behind the writing ([`PendingFile::sync_behind`]) and renamed over the target
+//! by [`TableWriter::finish`]. Dropped before that (an error, a panic), the
 //! temporary file is removed and the target is untouched; Ctrl-C removes it too ([`PendingFile`]).
 
 use super::{arrow_schema, Cells, Field, Kind, COLUMNS_KEY, HEADER_KEY, UNITS_KEY};
@@ -190,6 +191,8 @@ impl TableWriter {
                 .map_err(|e| fail_at(target, &e))?;
         }
         group.close().map_err(|e| fail_at(target, &e))?;
+        // What the file has so far goes to disk while the next chunks are evaluated.
+        self.pending.sync_behind();
         Ok(())
     }
 
