@@ -182,12 +182,41 @@ fn write_renamed(
 ) -> Result<(), UserError> {
     let mut tmp = PendingFile::beside(path, "")?;
     {
-        let mut w = std::io::BufWriter::new(tmp.file.as_file_mut());
+        let mut w = std::io::BufWriter::new(SyncBehind {
+            pending: &mut tmp,
+            since: 0,
+        });
         fill(&mut w)?;
         w.flush()
             .map_err(|e| UserError(format!("cannot write {}: {e}", path.display())))?;
     }
     tmp.commit(path)
+}
+
+/// Bytes written between two flushes behind the writing ([`SyncBehind`]).
+const SYNC_EVERY: usize = 32 << 20;
+
+/// Writes into a pending file, starting a flush to disk behind the writing ([`PendingFile::sync_behind`])
+/// every [`SYNC_EVERY`] bytes.
+struct SyncBehind<'a> {
+    pending: &'a mut PendingFile,
+    since: usize,
+}
+
+impl Write for SyncBehind<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let n = self.pending.file.as_file_mut().write(buf)?;
+        self.since += n;
+        if self.since >= SYNC_EVERY {
+            self.since = 0;
+            self.pending.sync_behind();
+        }
+        Ok(n)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.pending.file.as_file_mut().flush()
+    }
 }
 
 /// Content bigger than this is spooled in a temporary file rather than in memory ([`write_whole`]).
