@@ -1,5 +1,6 @@
 //! Writing a Parquet table chunk by chunk: one row group per chunk, into a temporary file beside the
-//! target, renamed over it by [`TableWriter::finish`]. Dropped before that (an error, a panic), the
+//! target, flushed to disk behind the writing ([`PendingFile::sync_behind`]) and renamed over the target
+//! by [`TableWriter::finish`]. Dropped before that (an error, a panic), the
 //! temporary file is removed and the target is untouched; Ctrl-C removes it too ([`PendingFile`]).
 
 use super::{arrow_schema, Cells, Field, Kind, COLUMNS_KEY, HEADER_KEY, UNITS_KEY};
@@ -29,6 +30,9 @@ pub struct TableWriter {
     kinds: Vec<Kind>,
     names: Vec<String>,
     writer: SerializedFileWriter<BufWriter<File>>,
+    /// The file's properties with the text columns' dictionaries off: a text column chunk whose cells
+    /// hardly repeat is written with these ([`repeats`]).
+    plain_text: WriterPropertiesPtr,
     /// Declared after `writer`: the temporary file outlives the handle writing into it.
     pending: PendingFile,
 }
@@ -97,16 +101,26 @@ impl TableWriter {
             )
             .build()
             .map_err(|e| fail(&e))?;
-        let mut props = WriterProperties::builder()
-            .set_compression(Compression::SNAPPY)
-            .set_dictionary_enabled(false)
-            .set_key_value_metadata(Some(key_values(fields, header)?));
-        for f in fields {
-            if matches!(f.kind, Kind::Status | Kind::Text) {
-                props =
-                    props.set_column_dictionary_enabled(ColumnPath::from(f.name.as_str()), true);
+        let builder = |text_dictionary: bool| {
+            let mut props = WriterProperties::builder()
+                .set_compression(Compression::SNAPPY)
+                .set_dictionary_enabled(false)
+                .set_key_value_metadata(Some(key_values(fields, header)?));
+            for f in fields {
+                let dictionary = match f.kind {
+                    Kind::Status => true,
+                    Kind::Text => text_dictionary,
+                    _ => false,
+                };
+                if dictionary {
+                    props = props
+                        .set_column_dictionary_enabled(ColumnPath::from(f.name.as_str()), true);
+                }
             }
-        }
+            Ok::<_, UserError>(props)
+        };
+        let props = builder(true)?;
+        let plain_text = Arc::new(builder(false)?.build());
         let pending = PendingFile::beside(target, ".parquet")?;
         let file = pending.file.as_file().try_clone().map_err(|e| fail(&e))?;
         let writer = SerializedFileWriter::new(
@@ -120,6 +134,7 @@ impl TableWriter {
             kinds: fields.iter().map(|f| f.kind).collect(),
             names: fields.iter().map(|f| f.name.clone()).collect(),
             writer,
+            plain_text,
             pending,
         })
     }
@@ -157,7 +172,13 @@ impl TableWriter {
         let encoded: Vec<parquet::errors::Result<(Bytes, ColumnCloseResult)>> = columns
             .par_iter()
             .enumerate()
-            .map(|(j, cells)| encode(cells, schema.column(j), props.clone()))
+            .map(|(j, cells)| {
+                let props = match repeats(cells) {
+                    Some(false) => &self.plain_text,
+                    _ => props,
+                };
+                encode(cells, schema.column(j), props.clone())
+            })
             .collect();
         let mut group = self
             .writer
@@ -170,6 +191,8 @@ impl TableWriter {
                 .map_err(|e| fail_at(target, &e))?;
         }
         group.close().map_err(|e| fail_at(target, &e))?;
+        // What the file has so far goes to disk while the next chunks are evaluated.
+        self.pending.sync_behind();
         Ok(())
     }
 
@@ -190,6 +213,36 @@ impl TableWriter {
     }
 }
 
+/// Cells sampled by [`repeats`].
+const SAMPLE: usize = 1024;
+
+/// Whether a text column's cells repeat enough for a dictionary to pay (`None` for other columns): a
+/// dictionary of cells that are nearly all distinct (names, identifiers) stores every cell once in it
+/// and once more as an index, and costs a hash of every cell. Decided per chunk from its first
+/// [`SAMPLE`] cells: a dictionary where at most nine in ten of them are distinct.
+fn repeats(cells: &Cells) -> Option<bool> {
+    let sample: Vec<&[u8]> = match cells {
+        Cells::Text(v) => v
+            .iter()
+            .filter(|s| !s.is_empty())
+            .take(SAMPLE)
+            .map(|s| s.as_bytes())
+            .collect(),
+        Cells::Utf8(v) => v
+            .iter()
+            .flatten()
+            .take(SAMPLE)
+            .map(|s| s.bytes().data())
+            .collect(),
+        _ => return None,
+    };
+    let distinct = sample
+        .iter()
+        .collect::<std::collections::HashSet<_>>()
+        .len();
+    Some(10 * distinct <= 9 * sample.len())
+}
+
 /// The error of writing `target`.
 fn fail_at(target: &Path, e: &dyn std::fmt::Display) -> UserError {
     UserError(format!("cannot write {}: {e}", target.display()))
@@ -202,7 +255,9 @@ fn encode(
     descr: ColumnDescPtr,
     props: WriterPropertiesPtr,
 ) -> parquet::errors::Result<(Bytes, ColumnCloseResult)> {
-    let mut sink = TrackedWrite::new(Vec::new());
+    // Room for the chunk as encoded (compression does not grow these pages by more than the slack), so
+    // that the buffer is not grown and copied page after page.
+    let mut sink = TrackedWrite::new(Vec::with_capacity(encoded_size(cells) + (64 << 10)));
     let close = {
         let pages = Box::new(SerializedPageWriter::new(&mut sink));
         let mut writer = get_column_writer(descr, props, pages);
@@ -225,6 +280,12 @@ fn encode(
                     }
                 }
                 w.write_batch(&values, Some(&def), None)?;
+            }
+            (Cells::RealLevels(v, levels), ColumnWriter::DoubleColumnWriter(w)) => {
+                w.write_batch(v, Some(levels), None)?;
+            }
+            (Cells::FlagLevels(v, levels), ColumnWriter::BoolColumnWriter(w)) => {
+                w.write_batch(v, Some(levels), None)?;
             }
             (Cells::Nullable(v), ColumnWriter::DoubleColumnWriter(w)) => {
                 let values: Vec<f64> = v.iter().flatten().copied().collect();
@@ -293,6 +354,19 @@ fn encode(
         writer.close()?
     };
     Ok((Bytes::from(sink.into_inner()?), close))
+}
+
+/// The PLAIN size of `cells`' values in bytes (a text cell with its 4-byte length), an upper bound of a
+/// chunk's encoded size but for the pages' headers and levels.
+fn encoded_size(cells: &Cells) -> usize {
+    let n = cells.len();
+    match cells {
+        Cells::Real(_) | Cells::Nullable(_) | Cells::RealLevels(..) | Cells::Integer(_) => 8 * n,
+        Cells::Flag(_) | Cells::FlagLevels(..) => n.div_ceil(8),
+        Cells::Status(_) => n,
+        Cells::Text(v) => v.iter().map(|s| s.len() + 4).sum(),
+        Cells::Utf8(v) => v.iter().flatten().map(|s| s.bytes().len() + 4).sum(),
+    }
 }
 
 /// The physical type a column writer writes, for messages.
