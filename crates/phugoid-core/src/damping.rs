@@ -4,37 +4,51 @@
 //!
 //! Damping here is `-Re(lambda)`: positive damps, negative drives the phugoid divergent.
 
-use crate::applicability::NotApplicable;
+use crate::applicability::{is_zero, NotApplicable, Verdict};
 use crate::case::{Airplane, DragPolar, FlightCondition};
+use crate::derivatives::pitch_denominator;
 use crate::units::{PerSecondRate, ReferenceScales};
 use crate::Derivatives;
 
-/// The phugoid stability, pitch-damping and phase-divergence ratios.
+/// The phugoid stability, pitch-damping and phase-divergence ratios (`T`: `f64`, or lanes of airplanes
+/// inside the crate).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct PhugoidRatios {
+pub struct PhugoidRatios<T = f64> {
     /// `R_s = R_M,alpha / (R_M,alpha - R_z,alpha R_M,q)`, Eq. (35).
-    pub stability: f64,
+    pub stability: T,
     /// `R_d = R_x,alpha R_M,q / (R_M,alpha - R_z,alpha R_M,q)`, Eq. (36).
-    pub pitch_damping: f64,
+    pub pitch_damping: T,
     /// `R_p = R_g R_s (R_z,alpha + R_M,q) / (R_M,alpha - R_z,alpha R_M,q)`, Eq. (37).
-    pub phase_divergence: f64,
+    pub phase_divergence: T,
 }
 
 impl PhugoidRatios {
     /// Eqs. (35)-(37). Not applicable where `R_M,alpha - R_z,alpha R_M,q = 0`.
     pub fn new(d: &Derivatives) -> Result<Self, NotApplicable> {
-        let den = d.pitch_denominator();
-        if den == 0.0 || !den.is_finite() {
-            return Err(NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"));
-        }
-        let stability = d.rm_alpha / den;
-        Ok(Self {
-            stability,
-            pitch_damping: d.rx_alpha * d.rm_q / den,
-            phase_divergence: d.rg * stability * (d.rz_alpha + d.rm_q) / den,
-        })
+        let (r, why) = ratios(&d.to_array(), Ok(()));
+        why.map(|()| r)
     }
+}
+
+/// [`PhugoidRatios::new`] of one airplane or lanes of them (`d` in the order of
+/// [`Derivatives::to_array`]), with `why` updated.
+#[inline(always)]
+pub(crate) fn ratios<T: Verdict>(d: &[T; 8], why: T::Why) -> (PhugoidRatios<T>, T::Why) {
+    let [_, _, _, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = *d;
+    let den = pitch_denominator(rz_alpha, rm_alpha, rm_q);
+    let why = T::unless(
+        why,
+        is_zero(den) | !den.finite(),
+        NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"),
+    );
+    let stability = rm_alpha / den;
+    let r = PhugoidRatios {
+        stability,
+        pitch_damping: rx_alpha * rm_q / den,
+        phase_divergence: rg * stability * (rz_alpha + rm_q) / den,
+    };
+    (r, why)
 }
 
 /// Undamped natural frequency in 1/s from Eq. (38) without damping, Eq. (39):

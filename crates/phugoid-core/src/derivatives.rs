@@ -95,8 +95,14 @@ impl Derivatives {
 
     /// `R_M,alpha - R_z,alpha R_M,q`, the denominator shared by Eqs. (25)-(28) and (35)-(37).
     pub fn pitch_denominator(&self) -> f64 {
-        self.rm_alpha - self.rz_alpha * self.rm_q
+        pitch_denominator(self.rz_alpha, self.rm_alpha, self.rm_q)
     }
+}
+
+/// [`Derivatives::pitch_denominator`] of one airplane or lanes of them.
+#[inline(always)]
+pub(crate) fn pitch_denominator<T: crate::simd::Real>(rz_alpha: T, rm_alpha: T, rm_q: T) -> T {
+    rm_alpha - rz_alpha * rm_q
 }
 
 /// The input of every solver: the derivatives of Eq. (1) and the full model's terms, optionally the

@@ -1,6 +1,7 @@
 //! What a user reads off a mode's eigenvalues: oscillatory or not, divergent or not, period, frequencies,
 //! damping ratio and the time to half or double amplitude.
 
+use crate::simd::Real;
 use crate::system::Eigenvector;
 use crate::units::{PerSecond, PerSecondRate, PerTau, ReferenceScales, Seconds};
 use num_complex::Complex64;
@@ -35,14 +36,10 @@ impl Roots {
         Roots::Real(if x <= y { [x, y] } else { [y, x] })
     }
 
-    /// From a closed form `re ± sqrt(disc)`: oscillatory when `disc < 0`, two real roots otherwise.
+    /// From a closed form `re ± sqrt(disc)`: oscillatory when `disc < 0`, two real roots otherwise
+    /// ([`PairLanes::from_discriminant`] of one lane).
     pub fn from_discriminant(re: f64, disc: f64) -> Self {
-        if disc < 0.0 {
-            Roots::Oscillatory(PerTau(Complex64::new(re, (-disc).sqrt())))
-        } else {
-            let s = disc.sqrt();
-            Roots::Real([re - s, re + s])
-        }
+        PairLanes::from_discriminant(re, disc).roots()
     }
 
     /// True for a complex pair.
@@ -186,6 +183,66 @@ impl ModeCharacteristics {
             }),
             oscillatory: roots.is_oscillatory(),
             divergent: roots.is_divergent(),
+        }
+    }
+}
+
+/// A closed form's pair of roots for one airplane (`f64`) or lanes of them ([`Real`]): what [`Roots`]
+/// holds, with the kind as a mask, so that a closed form is written once for both.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PairLanes<T: Real> {
+    /// Where the pair is complex (the upper root is `re + i im`).
+    pub osc: T::Mask,
+    /// The real part of the dominant root: of the upper root, or the larger real root.
+    pub re: T,
+    /// The imaginary part of the upper root; zero for real roots.
+    pub im: T,
+    /// The smaller real root (where the pair is real).
+    pub low: T,
+}
+
+impl<T: Real> PairLanes<T> {
+    /// `re ± sqrt(disc)`: oscillatory where `disc < 0`, two real roots elsewhere (NaN: real, not finite).
+    #[inline(always)]
+    pub(crate) fn from_discriminant(re: T, disc: T) -> Self {
+        let zero = T::splat(0.0);
+        let osc = disc.lt(zero);
+        let s = disc.sqrt();
+        Self {
+            osc,
+            re: T::select(osc, re, re + s),
+            im: T::select(osc, (-disc).sqrt(), zero),
+            low: re - s,
+        }
+    }
+
+    /// The complex pair `re ± i im` (whatever the sign of `im`).
+    #[inline(always)]
+    pub(crate) fn oscillatory(re: T, im: T) -> Self {
+        let zero = T::splat(0.0);
+        Self {
+            osc: zero.le(zero),
+            re,
+            im,
+            low: re,
+        }
+    }
+
+    /// Where both roots are finite ([`Roots::is_finite`]).
+    #[inline(always)]
+    pub(crate) fn finite(&self) -> T::Mask {
+        self.re.finite() & ((self.osc & self.im.finite()) | (!self.osc & self.low.finite()))
+    }
+}
+
+impl PairLanes<f64> {
+    /// The pair as [`Roots`].
+    #[inline(always)]
+    pub(crate) fn roots(self) -> Roots {
+        if self.osc {
+            Roots::Oscillatory(PerTau(Complex64::new(self.re, self.im)))
+        } else {
+            Roots::Real([self.low, self.re])
         }
     }
 }

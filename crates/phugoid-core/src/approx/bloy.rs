@@ -2,7 +2,8 @@
 //! neglected (Eq. 5).
 
 use super::NotApplicable;
-use crate::mode::{ModeSolution, Roots};
+use crate::applicability::{is_zero, Verdict};
+use crate::mode::{ModeSolution, PairLanes, Roots};
 use crate::system::{normalize, Eigenvector};
 use crate::Derivatives;
 use num_complex::Complex64;
@@ -19,15 +20,24 @@ pub fn bloy(d: &Derivatives) -> Result<ModeSolution, NotApplicable> {
 
 /// The roots of Eq. (6) alone (no eigenvector).
 pub fn roots(d: &Derivatives) -> Result<Roots, NotApplicable> {
-    if d.rm_alpha == 0.0 {
-        return Err(NotApplicable::Singular("R_M,alpha = 0 in Eq. (6)"));
-    }
-    let m = d.rm / d.rm_alpha;
-    let b = 0.5 * d.rx - 0.5 * m * (d.rx_alpha - d.rg);
-    Ok(Roots::from_discriminant(
-        b,
-        b * b - d.rg * (-d.rz + m * d.rz_alpha),
-    ))
+    let (pair, why) = pair(&d.to_array(), Ok(()));
+    why.map(|()| pair.roots())
+}
+
+/// [`roots`] of one airplane or lanes of them (`d` in the order of [`Derivatives::to_array`]).
+#[inline(always)]
+pub(crate) fn pair<T: Verdict>(d: &[T; 8], why: T::Why) -> (PairLanes<T>, T::Why) {
+    let [rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, _] = *d;
+    let why = T::unless(
+        why,
+        is_zero(rm_alpha),
+        NotApplicable::Singular("R_M,alpha = 0 in Eq. (6)"),
+    );
+    let half = T::splat(0.5);
+    let m = rm / rm_alpha;
+    let b = half * rx - half * m * (rx_alpha - rg);
+    let pair = PairLanes::from_discriminant(b, b * b - rg * (-rz + m * rz_alpha));
+    (pair, why)
 }
 
 /// Eq. (7) for the eigenvalue `lambda`: with `m = R_M / R_M,alpha`,

@@ -1,8 +1,8 @@
 //! Lanchester's frequency and the classic constant-angle-of-attack approximation, Eqs. (11)-(12).
 
-use crate::mode::{ModeSolution, Roots};
+use crate::mode::{ModeSolution, PairLanes, Roots};
+use crate::simd::Real;
 use crate::system::{normalize, Eigenvector};
-use crate::units::PerTau;
 use crate::Derivatives;
 use num_complex::Complex64;
 
@@ -17,7 +17,13 @@ pub fn lanchester(d: &Derivatives) -> ModeSolution {
 
 /// The roots of [`lanchester`].
 pub fn lanchester_roots(d: &Derivatives) -> Roots {
-    Roots::Oscillatory(PerTau(Complex64::new(0.0, std::f64::consts::SQRT_2 * d.rg)))
+    lanchester_pair(d.rg).roots()
+}
+
+/// [`lanchester_roots`] of one airplane or lanes of them.
+#[inline(always)]
+pub(crate) fn lanchester_pair<T: Real>(rg: T) -> PairLanes<T> {
+    PairLanes::oscillatory(T::splat(0.0), T::splat(std::f64::consts::SQRT_2) * rg)
 }
 
 /// Eq. (11): `lambda = R_g [-(C_D/C_L) ± i sqrt(2 - (C_D/C_L)^2)]`, with the eigenvector of Eq. (12),
@@ -35,8 +41,16 @@ pub fn classic(d: &Derivatives, cd_over_cl: f64) -> ModeSolution {
 
 /// The roots of Eq. (11) alone (no eigenvector).
 pub fn classic_roots(d: &Derivatives, cd_over_cl: f64) -> Roots {
-    let rg = d.rg;
-    Roots::from_discriminant(-rg * cd_over_cl, rg * rg * (cd_over_cl * cd_over_cl - 2.0))
+    classic_pair(d.rg, cd_over_cl).roots()
+}
+
+/// [`classic_roots`] of one airplane or lanes of them.
+#[inline(always)]
+pub(crate) fn classic_pair<T: Real>(rg: T, cd_over_cl: T) -> PairLanes<T> {
+    PairLanes::from_discriminant(
+        -rg * cd_over_cl,
+        rg * rg * (cd_over_cl * cd_over_cl - T::splat(2.0)),
+    )
 }
 
 /// Eq. (12) for the eigenvalue `lambda`.

@@ -11,9 +11,11 @@ pub mod classic;
 pub mod phillips;
 
 pub use crate::applicability::NotApplicable;
-use crate::damping::PhugoidRatios;
+use crate::applicability::Verdict;
+use crate::damping;
+use crate::exact::structured::{Extras, FullInput};
 use crate::longitudinal::phillips_full;
-use crate::mode::{ModeSolution, Roots};
+use crate::mode::{ModeSolution, PairLanes, Roots};
 use crate::Model;
 use std::fmt;
 use std::str::FromStr;
@@ -87,7 +89,7 @@ const TABLE: &[Entry] = &[
         full_model: false,
         neglects: PAPER_NEGLECTS,
         estimate: |m| Ok(classic::lanchester(&m.derivatives)),
-        roots: |m| Ok(classic::lanchester_roots(&m.derivatives)),
+        roots: |m| lane_roots(Method::Lanchester, m),
     },
     Entry {
         method: Method::Classic,
@@ -98,7 +100,7 @@ const TABLE: &[Entry] = &[
         full_model: false,
         neglects: PAPER_NEGLECTS,
         estimate: |m| Ok(classic::classic(&m.derivatives, drag_to_lift(m)?)),
-        roots: |m| Ok(classic::classic_roots(&m.derivatives, drag_to_lift(m)?)),
+        roots: |m| lane_roots(Method::Classic, m),
     },
     Entry {
         method: Method::Bloy,
@@ -109,7 +111,7 @@ const TABLE: &[Entry] = &[
         full_model: false,
         neglects: PAPER_NEGLECTS,
         estimate: |m| bloy::bloy(&m.derivatives),
-        roots: |m| bloy::roots(&m.derivatives),
+        roots: |m| lane_roots(Method::Bloy, m),
     },
     Entry {
         method: Method::Phillips,
@@ -120,10 +122,7 @@ const TABLE: &[Entry] = &[
         full_model: false,
         neglects: PAPER_NEGLECTS,
         estimate: |m| phillips::phillips(&m.derivatives),
-        roots: |m| {
-            let d = &m.derivatives;
-            phillips::eq34(d, &PhugoidRatios::new(d)?)
-        },
+        roots: |m| lane_roots(Method::Phillips, m),
     },
     Entry {
         method: Method::PhillipsLevel,
@@ -135,10 +134,7 @@ const TABLE: &[Entry] = &[
         full_model: false,
         neglects: PAPER_NEGLECTS,
         estimate: |m| phillips::phillips_level(&m.derivatives, drag_to_lift(m)?),
-        roots: |m| {
-            let d = &m.derivatives;
-            Ok(phillips::eq38(d, drag_to_lift(m)?, &PhugoidRatios::new(d)?))
-        },
+        roots: |m| lane_roots(Method::PhillipsLevel, m),
     },
     Entry {
         method: Method::PhillipsQuadratic,
@@ -162,7 +158,7 @@ const TABLE: &[Entry] = &[
         full_model: true,
         neglects: phillips_full::NEGLECTS,
         estimate: |m| phillips_full::phillips_full(&m.full()),
-        roots: |m| phillips_full::roots(&m.full()),
+        roots: |m| lane_roots(Method::PhillipsFull, m),
     },
 ];
 
@@ -311,6 +307,76 @@ pub fn estimate_roots(method: Method, model: &Model) -> Result<Roots, NotApplica
     };
     finite(roots)?;
     Ok(roots)
+}
+
+/// The closed form of `method` for one airplane or lanes of them, where it is written lane-wise (`None`:
+/// `exact` and `phillips_quadratic`, whose complex arithmetic is not): `x` the derivatives the method
+/// sees (for the paper's methods the effective ones, [`Model::effective`]; for `phillips_full`
+/// [`crate::longitudinal::FullDerivatives::effective`]), `e` and `rm_u` the full model's other terms (read
+/// by `phillips_full` alone), `cd_over_cl` C_D/C_L where known. The pair and whether (for one airplane:
+/// why not) the method applies, before the finiteness of the roots ([`estimate_roots`]).
+///
+/// This is what [`estimate_roots`] computes for these methods (through [`lane_roots`]) and what the batch
+/// computes over lane groups: one formula for both.
+#[inline(always)]
+pub(crate) fn lane_pair<T: Verdict>(
+    method: Method,
+    x: &[T; 8],
+    e: &Extras<T>,
+    rm_u: T,
+    cd_over_cl: Option<T>,
+) -> Option<(PairLanes<T>, T::Why)> {
+    let why = T::applies();
+    let rg = x[3];
+    Some(match method {
+        Method::Lanchester => (classic::lanchester_pair(rg), why),
+        Method::Classic => {
+            let (r, why) = drag_ratio(cd_over_cl, why);
+            (classic::classic_pair(rg, r), why)
+        }
+        Method::Bloy => bloy::pair(x, why),
+        Method::Phillips => {
+            let (r, why) = damping::ratios(x, why);
+            phillips::eq34_pair(x, &r, why)
+        }
+        Method::PhillipsLevel => {
+            let (c, why) = drag_ratio(cd_over_cl, why);
+            let (r, why) = damping::ratios(x, why);
+            (phillips::eq38_pair(rg, c, &r), why)
+        }
+        Method::PhillipsFull => phillips_full::pair(x, e, rm_u, why),
+        Method::Exact | Method::PhillipsQuadratic => return None,
+    })
+}
+
+/// C_D/C_L for Eqs. (11) and (38); where it is not known the method does not apply, before anything else.
+#[inline(always)]
+fn drag_ratio<T: Verdict>(cd_over_cl: Option<T>, why: T::Why) -> (T, T::Why) {
+    match cd_over_cl {
+        Some(r) => (r, why),
+        None => {
+            let zero = T::splat(0.0);
+            let all = zero.le(zero);
+            (
+                T::splat(f64::NAN),
+                T::unless(why, all, NotApplicable::NeedsDragToLift),
+            )
+        }
+    }
+}
+
+/// Whether [`lane_pair`] has a lane form of `method`.
+pub(crate) fn has_lane_form(method: Method) -> bool {
+    lane_pair::<f64>(method, &[0.0; 8], &Extras::zero(), 0.0, None).is_some()
+}
+
+/// [`lane_pair`] of one model: the roots of a method [`has_lane_form`], before their finiteness.
+fn lane_roots(method: Method, model: &Model) -> Result<Roots, NotApplicable> {
+    let f = FullInput::of(&model.full());
+    match lane_pair(method, &f.x, &f.e, model.extras[2], model.cd_over_cl) {
+        Some((pair, why)) => why.map(|()| pair.roots()),
+        None => Err(NotApplicable::Singular("no closed form over lanes")),
+    }
 }
 
 fn drag_to_lift(model: &Model) -> Result<f64, NotApplicable> {

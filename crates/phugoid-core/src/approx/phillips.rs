@@ -4,8 +4,10 @@
 //! eigenvalue in the upper half-plane; the lower-sign values are the conjugates.
 
 use super::NotApplicable;
+use crate::applicability::{is_zero, Verdict};
 use crate::damping::PhugoidRatios;
-use crate::mode::{ModeSolution, Roots};
+use crate::mode::{ModeSolution, PairLanes, Roots};
+use crate::simd::Real;
 use crate::system::{normalize, Eigenvector};
 use crate::units::PerTau;
 use crate::Derivatives;
@@ -123,25 +125,43 @@ pub fn eq32(d: &Derivatives) -> Result<Roots, NotApplicable> {
 /// Eq. (34): `lambda = (R_z/2) {[(R_x/R_z) + R_d - R_p] ± i sqrt(-(4 R_g/R_z) R_s - [(R_x/R_z) + R_d]^2)}`,
 /// with the ratios of Eqs. (35)-(37).
 pub fn eq34(d: &Derivatives, r: &PhugoidRatios) -> Result<Roots, NotApplicable> {
-    if d.rz == 0.0 {
-        return Err(NotApplicable::Singular("R_z = 0 in Eq. (34)"));
-    }
-    let h = 0.5 * d.rz;
-    let x = d.rx / d.rz + r.pitch_damping;
-    let under = -(4.0 * d.rg / d.rz) * r.stability - x * x;
-    Ok(Roots::from_discriminant(
-        h * (x - r.phase_divergence),
-        -h * h * under,
-    ))
+    let (pair, why) = eq34_pair(&d.to_array(), r, Ok(()));
+    why.map(|()| pair.roots())
+}
+
+/// [`eq34`] of one airplane or lanes of them (`d` in the order of [`Derivatives::to_array`]).
+#[inline(always)]
+pub(crate) fn eq34_pair<T: Verdict>(
+    d: &[T; 8],
+    r: &PhugoidRatios<T>,
+    why: T::Why,
+) -> (PairLanes<T>, T::Why) {
+    let [rx, rz, _, rg, ..] = *d;
+    let why = T::unless(
+        why,
+        is_zero(rz),
+        NotApplicable::Singular("R_z = 0 in Eq. (34)"),
+    );
+    let h = T::splat(0.5) * rz;
+    let x = rx / rz + r.pitch_damping;
+    let under = -(T::splat(4.0) * rg / rz) * r.stability - x * x;
+    let pair = PairLanes::from_discriminant(h * (x - r.phase_divergence), -h * h * under);
+    (pair, why)
 }
 
 /// Eq. (38), level flight with thrust independent of airspeed and aligned with the flight direction:
 /// `lambda = R_g {[-(C_D/C_L) - R_d + R_p] ± i sqrt(2 R_s - [(C_D/C_L) + R_d]^2)}`.
 pub fn eq38(d: &Derivatives, cd_over_cl: f64, r: &PhugoidRatios) -> Roots {
+    eq38_pair(d.rg, cd_over_cl, r).roots()
+}
+
+/// [`eq38`] of one airplane or lanes of them.
+#[inline(always)]
+pub(crate) fn eq38_pair<T: Real>(rg: T, cd_over_cl: T, r: &PhugoidRatios<T>) -> PairLanes<T> {
     let x = cd_over_cl + r.pitch_damping;
-    Roots::from_discriminant(
-        d.rg * (-x + r.phase_divergence),
-        -d.rg * d.rg * (2.0 * r.stability - x * x),
+    PairLanes::from_discriminant(
+        rg * (-x + r.phase_divergence),
+        -rg * rg * (T::splat(2.0) * r.stability - x * x),
     )
 }
 

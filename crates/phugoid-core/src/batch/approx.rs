@@ -1,5 +1,6 @@
 //! An approximation's phugoid, and the sensitivities it predicts, over a batch, point by point.
 
+use super::approx_lanes::roots_pass;
 use super::{
     exact_phugoid, exact_sensitivities, parallel, BatchOptions, BatchStats, DerivativeColumns,
     ModeOutput, SensitivityOutput,
@@ -28,20 +29,45 @@ pub fn approx_phugoid(
     cols.check_uniform()?;
     out.check(cols.len(), "phugoid")?;
     check_ratio(cols, cd_over_cl)?;
+    if out.vector.is_none() {
+        // Without a vector output the eigenvector is not built (it is most of an approximation's cost)
+        // and the closed forms run over lane groups.
+        return Ok(roots_over_chunks(method, cols, cd_over_cl, out, options));
+    }
     let full = cols.is_full();
-    over_points(cols, out, options, |i, with_vector| {
+    over_points(cols, out, options, |i, _| {
         let model = model_at(cols, full, cd_over_cl, i)?;
-        // Without a vector output the eigenvector is not built: it is most of an approximation's cost.
-        let result = if with_vector {
-            approx::estimate(method, &model)
-        } else {
-            approx::estimate_roots(method, &model).map(|roots| ModeSolution {
-                roots,
-                eigenvector: None,
-            })
-        };
-        result.map_err(|_| Status::NotApplicable)
+        approx::estimate(method, &model).map_err(|_| Status::NotApplicable)
     })
+}
+
+/// [`approx_phugoid`] without a vector output: [`roots_pass`] over chunks on the pool `options` asks for.
+fn roots_over_chunks(
+    method: Method,
+    cols: &DerivativeColumns,
+    cd_over_cl: Option<&[f64]>,
+    out: ModeOutput,
+    options: &BatchOptions,
+) -> BatchStats {
+    let chunk = options.chunk_size.max(1);
+    let jobs: Vec<(usize, ModeOutput)> = out
+        .split(chunk)
+        .into_iter()
+        .enumerate()
+        .map(|(k, o)| (k * chunk, o))
+        .collect();
+    let work = |(start, mut o): (usize, ModeOutput)| {
+        let end = start + o.re.len();
+        let ratio = cd_over_cl.map(|r| &r[start..end]);
+        roots_pass(method, &cols.range(start, end), ratio, &mut o);
+        let mut stats = BatchStats {
+            points: o.re.len(),
+            ..BatchStats::default()
+        };
+        stats.count_status(&o);
+        stats
+    };
+    parallel(jobs, options, work)
 }
 
 /// `cd_over_cl`, where given, has one value per point.
@@ -59,7 +85,7 @@ fn check_ratio(cols: &DerivativeColumns, cd_over_cl: Option<&[f64]>) -> Result<(
 /// Point `i` as the approximations take it (the full model's terms with the derivatives: `estimate`
 /// gives the paper's methods the effective derivatives and `phillips_full` the whole model), or
 /// [`Status::InvalidInput`].
-fn model_at(
+pub(super) fn model_at(
     cols: &DerivativeColumns,
     full: bool,
     cd_over_cl: Option<&[f64]>,

@@ -27,6 +27,7 @@
 //! `(v, alpha, q, xi, zeta, theta)`, point after point.
 
 mod approx;
+mod approx_lanes;
 mod chunk;
 mod columns;
 mod eigenvalues;

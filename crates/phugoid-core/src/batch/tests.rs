@@ -250,3 +250,163 @@ fn every_instruction_set_gives_the_baseline_sensitivity_bits() {
         }
     }
 }
+
+/// Points where the approximations' conditions are at their edges, in the order of `Derivatives::NAMES`
+/// (`rx, rz, rm, rg, rx_alpha, rz_alpha, rm_alpha, rm_q`), each a variation of the paper's airplane.
+fn approximation_edges() -> Vec<[f64; 8]> {
+    let paper = [
+        -0.00071, -0.00556, 0.0, 0.00278, 0.00030, -0.03151, -0.00220, -0.03212,
+    ];
+    let with = |changes: &[(usize, f64)]| {
+        let mut p = paper;
+        for &(j, x) in changes {
+            p[j] = x;
+        }
+        p
+    };
+    vec![
+        // Eq. (6)'s R_M,alpha = 0 (either zero); Eqs. (35)-(37)'s denominator zero exactly.
+        with(&[(6, 0.0)]),
+        with(&[(6, -0.0)]),
+        with(&[(5, -0.5), (7, -0.25), (6, 0.125)]),
+        // Eq. (34)'s R_z = 0 (either zero).
+        with(&[(1, 0.0)]),
+        with(&[(1, -0.0)]),
+        // Signed zeros where a root's real part is a product with them.
+        with(&[(0, -0.0), (4, -0.0), (2, -0.0)]),
+        with(&[(0, 0.0), (4, 0.0), (7, -0.0)]),
+        // Statically unstable (negative R_s: positive discriminants), strongly damped (real roots).
+        with(&[(6, 0.004)]),
+        with(&[(0, -0.2), (6, 0.001)]),
+        with(&[(7, -40.0), (4, 0.3)]),
+        // Invalid: R_g zero, negative, NaN, infinite; a NaN and an infinity elsewhere.
+        with(&[(3, 0.0)]),
+        with(&[(3, -0.00278)]),
+        with(&[(3, f64::NAN)]),
+        with(&[(3, f64::INFINITY)]),
+        with(&[(0, f64::NAN)]),
+        with(&[(2, f64::NEG_INFINITY)]),
+        // Valid inputs whose roots overflow (not applicable: non-finite result), and the largest R_g.
+        with(&[(3, 1e300), (0, 1e300)]),
+        with(&[(3, f64::MAX)]),
+        with(&[(1, 1e-320), (0, 1e300)]),
+        with(&[(5, 1e300), (7, 1e300)]),
+        // Subnormal inputs.
+        with(&[(3, 5e-324), (1, -5e-324)]),
+        // Large R_x: with an equal speed part the effective R_x overflows (valid input, see below).
+        with(&[(0, 1e308)]),
+    ]
+}
+
+/// Every approximation's roots-only batch (the lane path, chunks that leave remainders, every
+/// instruction set) against the scalar `estimate_roots` of each point's `Model`, bit for bit, with the
+/// status `Model::validate` decides: Eq. (1)'s columns and the full model's, with and without C_D/C_L.
+#[test]
+fn approximation_lanes_are_the_scalar_estimates_bit_for_bit() {
+    use crate::approx::{estimate_roots, Method};
+    use crate::Model;
+    let mut points = airplanes(1_003);
+    let edges = approximation_edges();
+    // Each edge point twice: in a lane group and, at the end, in the remainder run one by one.
+    for (k, e) in edges.iter().enumerate() {
+        points[3 + 41 * k] = *e;
+    }
+    points.extend(&edges);
+    let n = points.len();
+    let columns = columns_of(&points);
+    let cols = DerivativeColumns::new(std::array::from_fn(|j| &columns[j][..])).unwrap();
+    let mut extras = full_extras(&points);
+    // The full model's edges: a singular mass matrix, a climb angle not finite, a speed part that makes
+    // the effective R_x overflow (valid: decided by the scalar rule), R_M,u alone.
+    let last = n - 1;
+    extras[5][last - 1] = 1.0;
+    extras[7][last - 2] = f64::NAN;
+    extras[0][last] = 1e308;
+    extras[0][3 + 41 * (edges.len() - 1)] = 1e308;
+    extras[2][last - 3] = 0.001;
+    for j in 0..8 {
+        if j != 2 {
+            extras[j][last - 3] = 0.0;
+        }
+    }
+    let full = cols
+        .with_extras(std::array::from_fn(|j| Some(&extras[j][..])))
+        .unwrap();
+    // C_D/C_L: mostly ordinary, some zero (either sign), above sqrt(2) (Eq. 11's real roots), not finite.
+    let ratio: Vec<f64> = (0..n)
+        .map(|i| match i % 53 {
+            0 => 0.0,
+            1 => -0.0,
+            2 => 1.5,
+            3 => f64::NAN,
+            4 => f64::INFINITY,
+            _ => 0.02 + 0.1 * ((i * 37) % 100) as f64 / 100.0,
+        })
+        .collect();
+    let isas: Vec<Isa> = [Isa::Baseline, Isa::Avx2, Isa::Avx512]
+        .into_iter()
+        .filter(|isa| isa.available())
+        .collect();
+    let mut seen = [0usize; 5];
+    let mut compared = 0;
+    for (what, c) in [("Eq. (1)", &cols), ("full model", &full)] {
+        for cd in [Some(&ratio[..]), None] {
+            for method in Method::APPROXIMATIONS {
+                let expected: Vec<(u64, u64, u8)> = (0..n)
+                    .map(|i| {
+                        let d = c.get_full(i);
+                        let model = Model {
+                            derivatives: d.base,
+                            extras: d.extras(),
+                            cd_over_cl: cd.map(|r| r[i]),
+                            scales: None,
+                        };
+                        let nan = f64::NAN.to_bits();
+                        if model.validate().is_err() {
+                            return (nan, nan, Status::InvalidInput.code());
+                        }
+                        match estimate_roots(method, &model) {
+                            Ok(r) => {
+                                let z = r.dominant();
+                                (z.re.to_bits(), z.im.to_bits(), Status::of_roots(&r).code())
+                            }
+                            Err(_) => (nan, nan, Status::NotApplicable.code()),
+                        }
+                    })
+                    .collect();
+                for &isa in &isas {
+                    let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
+                    let out = ModeOutput {
+                        re: &mut re,
+                        im: &mut im,
+                        status: &mut st,
+                        vector: None,
+                    };
+                    let options = BatchOptions {
+                        chunk_size: 101,
+                        ..BatchOptions::single_thread()
+                    };
+                    simd::forced(isa, || approx_phugoid(method, c, cd, out, &options)).unwrap();
+                    for i in 0..n {
+                        let got = (re[i].to_bits(), im[i].to_bits(), st[i]);
+                        assert_eq!(
+                            got,
+                            expected[i],
+                            "{what}, {method}, C_D/C_L {}, {isa:?}, point {i} ({:?})",
+                            cd.is_some(),
+                            c.get_full(i)
+                        );
+                        seen[usize::from(st[i])] += 1;
+                    }
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(compared, 4 * Method::APPROXIMATIONS.len() * isas.len());
+    // Every status but the solver's arises.
+    assert!(seen[..4].iter().all(|&k| k > 0), "{seen:?}");
+    if cfg!(target_arch = "x86_64") {
+        assert!(isas.contains(&Isa::Avx2));
+    }
+}

@@ -23,11 +23,13 @@
 //! the phase of the coefficients in the linear term of Eq. (21) (Eq. 30); the expansion of the square root
 //! (Eq. 31).
 
-use super::derivatives::{plus, FullDerivatives};
+use super::derivatives::FullDerivatives;
+use crate::applicability::{is_zero, Verdict};
 use crate::approx::phillips::{self, ComplexCoefficients};
 use crate::approx::NotApplicable;
 use crate::damping::PhugoidRatios;
-use crate::mode::{ModeSolution, Roots};
+use crate::exact::structured::{plus, Extras, FullInput};
+use crate::mode::{ModeSolution, PairLanes, Roots};
 use crate::system::{normalize, Eigenvector};
 use num_complex::Complex64;
 
@@ -37,76 +39,108 @@ pub const NEGLECTS: &str = "the thrust's R_M (offset from the CG) in the alpha a
     square-root expansion (Eqs. 14, 23-24, 30-31)";
 
 /// The quantities shared by the ratios and the eigenvector coefficients.
-struct Parts {
+struct Parts<T> {
     /// `D_f = z R_M,alpha - R_z,alpha R_M,q`.
-    den: f64,
+    den: T,
     /// `s_f = R_z,alpha + m R_M,q + z R_M,alphadot`.
-    s: f64,
+    s: T,
     /// `k = C - (R_x/R_z) S`.
-    climb: f64,
+    climb: T,
 }
 
-fn parts(d: &FullDerivatives) -> Result<Parts, NotApplicable> {
-    let e = d.effective();
-    let z = plus(1.0, d.rz_q);
-    let den = z * e.rm_alpha - e.rz_alpha * e.rm_q;
-    if den == 0.0 || !den.is_finite() {
-        return Err(NotApplicable::Singular(
-            "(1 + R_z,q) R_M,alpha - R_z,alpha R_M,q = 0",
-        ));
-    }
-    let (sin, cos) = d.climb_sin_cos();
-    let climb = if sin == 0.0 {
-        cos
-    } else {
-        cos - (e.rx / e.rz) * sin
-    };
-    Ok(Parts {
+fn parts(d: &FullDerivatives) -> Result<Parts<f64>, NotApplicable> {
+    let f = FullInput::of(d);
+    let (p, why) = parts_of(&f.x, &f.e, Ok(()));
+    why.map(|()| p)
+}
+
+/// [`Parts`] of one airplane or lanes of them: `x` the effective derivatives
+/// ([`FullDerivatives::effective`], in the order of [`crate::Derivatives::to_array`]), `e` the other
+/// terms.
+#[inline(always)]
+fn parts_of<T: Verdict>(x: &[T; 8], e: &Extras<T>, why: T::Why) -> (Parts<T>, T::Why) {
+    let [rx, rz, _, _, _, rz_alpha, rm_alpha, rm_q] = *x;
+    let one = T::splat(1.0);
+    let z = plus(one, e.rz_q);
+    let den = z * rm_alpha - rz_alpha * rm_q;
+    let why = T::unless(
+        why,
+        is_zero(den) | !den.finite(),
+        NotApplicable::Singular("(1 + R_z,q) R_M,alpha - R_z,alpha R_M,q = 0"),
+    );
+    let climb = T::select(e.sin.ne(T::splat(0.0)), e.cos - (rx / rz) * e.sin, e.cos);
+    let mass_factor = one - e.rz_alpha_dot;
+    let p = Parts {
         den,
-        s: plus(e.rz_alpha + d.mass_factor() * e.rm_q, z * d.rm_alpha_dot),
+        s: plus(rz_alpha + mass_factor * rm_q, z * e.rm_alpha_dot),
         climb,
-    })
+    };
+    (p, why)
 }
 
 /// The ratios R_s, R_d, R_p of Eqs. (35)-(37) for the full model (see the module documentation); with
 /// every new term zero they are [`PhugoidRatios::new`]'s bit for bit.
 pub fn ratios(d: &FullDerivatives) -> Result<PhugoidRatios, NotApplicable> {
-    let e = d.effective();
-    let p = parts(d)?;
-    let (sin, cos) = d.climb_sin_cos();
-    let stability = p.climb * (e.rm_alpha / p.den);
-    let gravity_turn = if sin == 0.0 { 0.0 } else { e.rg * sin / e.rz };
-    let pitch = plus(
-        e.rx_alpha * e.rm_q,
-        e.rm_alpha * plus(gravity_turn, -d.rx_q),
-    );
+    let f = FullInput::of(d);
+    let (r, why) = ratios_of(&f.x, &f.e, d.rm_u, Ok(()));
+    why.map(|()| r)
+}
+
+/// [`ratios`] of one airplane or lanes of them (`x`, `e` as [`parts_of`]; `rm_u` is R_M,u).
+#[inline(always)]
+pub(crate) fn ratios_of<T: Verdict>(
+    x: &[T; 8],
+    e: &Extras<T>,
+    rm_u: T,
+    why: T::Why,
+) -> (PhugoidRatios<T>, T::Why) {
+    let [_, rz, _, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = *x;
+    let (p, why) = parts_of(x, e, why);
+    let (sin, cos) = (e.sin, e.cos);
+    let zero = T::splat(0.0);
+    let one = T::splat(1.0);
+    let climbing = sin.ne(zero);
+    let stability = p.climb * (rm_alpha / p.den);
+    let gravity_turn = T::select(climbing, rg * sin / rz, zero);
+    let pitch = plus(rx_alpha * rm_q, rm_alpha * plus(gravity_turn, -e.rx_q));
     // R_M,u in the q row: the speed change's pitching moment moves alpha and q (Eqs. 15'-17').
-    let (stability, pitch, speed_phase) = if d.rm_u == 0.0 {
-        (stability, pitch, 0.0)
-    } else {
-        let tilt = if sin == 0.0 {
-            cos * e.rz_alpha
-        } else {
-            cos * e.rz_alpha - sin * e.rx_alpha
-        };
-        let z = plus(1.0, d.rz_q);
-        (
-            stability - d.rm_u * tilt / (e.rz * p.den),
-            pitch + d.rm_u * (d.rx_q * e.rz_alpha - z * e.rx_alpha) / e.rz,
-            -(e.rg * (d.mass_factor() * cos * d.rm_u / e.rz)),
-        )
-    };
-    let phase = plus(e.rg * stability * p.s, -(e.rg * p.climb * d.rm_alpha_dot));
-    Ok(PhugoidRatios {
+    let speed = rm_u.ne(zero);
+    let tilt = T::select(climbing, cos * rz_alpha - sin * rx_alpha, cos * rz_alpha);
+    let z = plus(one, e.rz_q);
+    let mass_factor = one - e.rz_alpha_dot;
+    let stability = T::select(speed, stability - rm_u * tilt / (rz * p.den), stability);
+    let pitch = T::select(
+        speed,
+        pitch + rm_u * (e.rx_q * rz_alpha - z * rx_alpha) / rz,
+        pitch,
+    );
+    let speed_phase = T::select(speed, -(rg * (mass_factor * cos * rm_u / rz)), zero);
+    let phase = plus(rg * stability * p.s, -(rg * p.climb * e.rm_alpha_dot));
+    let r = PhugoidRatios {
         stability,
         pitch_damping: pitch / p.den,
         phase_divergence: plus(phase, speed_phase) / p.den,
-    })
+    };
+    (r, why)
 }
 
 /// The phugoid roots of `phillips_full`: Eq. (34) with the full model's R_x, R_z and [`ratios`].
 pub fn roots(d: &FullDerivatives) -> Result<Roots, NotApplicable> {
-    phillips::eq34(&d.effective(), &ratios(d)?)
+    let f = FullInput::of(d);
+    let (pair, why) = pair(&f.x, &f.e, d.rm_u, Ok(()));
+    why.map(|()| pair.roots())
+}
+
+/// [`roots`] of one airplane or lanes of them (arguments as [`ratios_of`]).
+#[inline(always)]
+pub(crate) fn pair<T: Verdict>(
+    x: &[T; 8],
+    e: &Extras<T>,
+    rm_u: T,
+    why: T::Why,
+) -> (PairLanes<T>, T::Why) {
+    let (r, why) = ratios_of(x, e, rm_u, why);
+    phillips::eq34_pair(x, &r, why)
 }
 
 /// The dimensionless undamped natural frequency, Eq. (33'): `w_n^2 = -R_g R_z R_s` with the full model's

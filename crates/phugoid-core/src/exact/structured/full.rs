@@ -31,6 +31,22 @@ pub(crate) struct Extras<T> {
     pub cos: T,
 }
 
+impl<T: Real> Extras<T> {
+    /// Every term zero, level flight: the paper's model.
+    #[inline(always)]
+    pub(crate) fn zero() -> Self {
+        let zero = T::splat(0.0);
+        Self {
+            rx_q: zero,
+            rz_q: zero,
+            rz_alpha_dot: zero,
+            rm_alpha_dot: zero,
+            sin: zero,
+            cos: T::splat(1.0),
+        }
+    }
+}
+
 /// A full-model point (or lanes of them) as the structured solver takes it: the effective eight
 /// derivatives of [`FullDerivatives::effective`] (Eq. 1's order, [`crate::Derivatives::to_array`]) and
 /// the [`Extras`].

@@ -1,0 +1,214 @@
+//! An approximation's roots over a chunk, without eigenvectors: the closed forms over lane groups
+//! ([`approx::lane_pair`], the arithmetic [`approx::estimate_roots`] runs for one airplane), each point read
+//! and its validity tested once, compiled for the best instruction set the processor has.
+//!
+//! A point the lane test of validity does not pass ([`KernelInput::valid`] and C_D/C_L finite where
+//! given: a sufficient condition of [`model_at`]'s rule, see [`read`]) is decided again by that rule, one
+//! by one, with the scalar [`approx::estimate_roots`] where it is valid after all.
+
+// Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
+#![allow(clippy::needless_range_loop)]
+
+use super::approx::model_at;
+use super::source::{At, Fetch, FullChunk, One, Source};
+use super::{DerivativeColumns, ModeOutput};
+use crate::applicability::Verdict;
+use crate::approx::{self, Method};
+use crate::exact::structured::{Extras, FullInput, KernelInput};
+use crate::simd::{self, Compiled, Lanes, Real};
+use crate::status::Status;
+use crate::{Derivatives, Model};
+
+/// Airplanes side by side: one AVX-512 register per value (two AVX2 ones).
+const LANES: usize = 8;
+
+/// A point, or lanes of points, as the closed forms take them.
+struct Group<T: Real> {
+    /// The effective derivatives ([`crate::longitudinal::FullDerivatives::effective`]).
+    x: [T; 8],
+    /// The full model's other terms (zero, level flight, for Eq. (1)'s columns).
+    e: Extras<T>,
+    /// R_M,u.
+    rm_u: T,
+    /// C_D/C_L, where given.
+    cd_over_cl: Option<T>,
+    /// Valid input (a sufficient condition: see [`read`]).
+    valid: T::Mask,
+}
+
+/// The point or lanes `f` reads. `valid` is the exact kernel's test of its input
+/// ([`KernelInput::valid`]: the effective derivatives finite, `R_g > 0`, the other terms finite, a
+/// regular mass matrix) and C_D/C_L finite where it is given; where it holds, [`model_at`] accepts the point
+/// (an effective derivative is finite only where its two parts are, and `sin gamma0` only where gamma0
+/// is). The converse fails only where a derivative and its speed part are finite and their sum is not:
+/// such points are decided by [`model_at`] itself.
+#[inline(always)]
+fn read<T: Real, F: Fetch<T>>(
+    cols: &DerivativeColumns,
+    full: Option<&FullChunk>,
+    cd_over_cl: Option<&[f64]>,
+    f: &F,
+) -> Group<T> {
+    let zero = T::splat(0.0);
+    let (x, e, valid) = match full {
+        Some(chunk) => {
+            let input: FullInput<T> = chunk.input(f);
+            let valid = input.valid();
+            (input.x, input.e, valid)
+        }
+        None => {
+            let x: [T; 8] = cols.input(f);
+            (x, Extras::zero(), x.valid())
+        }
+    };
+    // EXTRA_NAMES order: R_M,u is the third.
+    let rm_u = match cols.extras[2] {
+        Some(c) => f.fetch(c),
+        None => zero,
+    };
+    let cd_over_cl = cd_over_cl.map(|c| f.fetch(c));
+    let valid = match cd_over_cl {
+        Some(r) => valid & r.finite(),
+        None => valid,
+    };
+    Group {
+        x,
+        e,
+        rm_u,
+        cd_over_cl,
+        valid,
+    }
+}
+
+/// The status code as a value of the lanes.
+#[inline(always)]
+fn code<T: Real>(s: Status) -> T {
+    T::splat(f64::from(s.code()))
+}
+
+/// `(re, im, status code)` of the dominant root by `method` (one [`approx::has_lane_form`]), as
+/// [`ModeOutput::write_roots`] writes an `Ok` of [`approx::estimate_roots`] and NaN with
+/// [`Status::NotApplicable`] for an `Err`; [`Status::InvalidInput`] where `g` is not `valid`.
+#[inline(always)]
+fn evaluate<T: Verdict>(method: Method, g: &Group<T>) -> (T, T, T) {
+    let nan = T::splat(f64::NAN);
+    let Some((pair, why)) = approx::lane_pair(method, &g.x, &g.e, g.rm_u, g.cd_over_cl) else {
+        return (nan, nan, code(Status::NotApplicable));
+    };
+    let ok = g.valid & !T::fails(why) & pair.finite();
+    let status = T::select(
+        g.valid,
+        T::select(
+            ok,
+            T::select(pair.osc, code(Status::Oscillatory), code(Status::Real)),
+            code(Status::NotApplicable),
+        ),
+        code(Status::InvalidInput),
+    );
+    (
+        T::select(ok, pair.re, nan),
+        T::select(ok, pair.im, nan),
+        status,
+    )
+}
+
+/// The roots of every point of the chunk `cols` by the approximation `method` into `out` (its `re`,
+/// `im`, `status`), as [`super::approx_phugoid`] defines them.
+pub(super) fn roots_pass(
+    method: Method,
+    cols: &DerivativeColumns,
+    cd_over_cl: Option<&[f64]>,
+    out: &mut ModeOutput,
+) {
+    struct Pass<'a, 'b, 'c> {
+        method: Method,
+        cols: &'a DerivativeColumns<'b>,
+        cd_over_cl: Option<&'a [f64]>,
+        out: &'a mut ModeOutput<'c>,
+    }
+    impl Compiled for Pass<'_, '_, '_> {
+        type Out = ();
+        #[inline(always)]
+        fn run(self) {
+            roots_pass_inline(self.method, self.cols, self.cd_over_cl, self.out)
+        }
+    }
+    simd::best(Pass {
+        method,
+        cols,
+        cd_over_cl,
+        out,
+    })
+}
+
+#[inline(always)]
+fn roots_pass_inline(
+    method: Method,
+    cols: &DerivativeColumns,
+    cd_over_cl: Option<&[f64]>,
+    out: &mut ModeOutput,
+) {
+    let n = cols.len();
+    let full = cols.is_full().then(|| FullChunk::new(cols));
+    let full = full.as_ref();
+    let invalid = f64::from(Status::InvalidInput.code());
+    // Points the lane test of validity does not pass, decided again by `model_at`.
+    let mut redo = Vec::new();
+    if approx::has_lane_form(method) {
+        let whole = n - n % LANES;
+        for i0 in (0..whole).step_by(LANES) {
+            let g: Group<Lanes<LANES>> = read(cols, full, cd_over_cl, &At(i0));
+            let (re, im, status) = evaluate(method, &g);
+            out.re[i0..i0 + LANES].copy_from_slice(&re.0);
+            out.im[i0..i0 + LANES].copy_from_slice(&im.0);
+            for l in 0..LANES {
+                out.status[i0 + l] = status.0[l] as u8;
+            }
+            if !Lanes::all(g.valid) {
+                redo.extend(
+                    (0..LANES)
+                        .filter(|&l| status.0[l] == invalid)
+                        .map(|l| i0 + l),
+                );
+            }
+        }
+        for i in whole..n {
+            let g: Group<f64> = read(cols, full, cd_over_cl, &One(i));
+            let (re, im, status) = evaluate(method, &g);
+            out.re[i] = re;
+            out.im[i] = im;
+            out.status[i] = status as u8;
+            if !g.valid {
+                redo.push(i);
+            }
+        }
+    } else {
+        // No lane form (complex arithmetic): point by point on the derivatives read once.
+        for i in 0..n {
+            let g: Group<f64> = read(cols, full, cd_over_cl, &One(i));
+            if !g.valid {
+                redo.push(i);
+                continue;
+            }
+            let model = Model {
+                cd_over_cl: g.cd_over_cl,
+                ..Model::from_derivatives(Derivatives::from_array(g.x))
+            };
+            write(out, i, approx::estimate_roots(method, &model));
+        }
+    }
+    for i in redo {
+        match model_at(cols, full.is_some(), cd_over_cl, i) {
+            Ok(model) => write(out, i, approx::estimate_roots(method, &model)),
+            Err(status) => out.write_nan(i, status.code()),
+        }
+    }
+}
+
+/// Point `i`'s roots, or NaN where the method does not apply.
+fn write(out: &mut ModeOutput, i: usize, roots: Result<crate::Roots, approx::NotApplicable>) {
+    match roots {
+        Ok(r) => out.write_roots(i, &r),
+        Err(_) => out.write_nan(i, Status::NotApplicable.code()),
+    }
+}
