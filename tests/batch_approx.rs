@@ -86,3 +86,106 @@ fn batch_approximations_equal_the_per_point_estimates() {
         }
     }
 }
+
+/// The roots-only batch (lane groups) against `estimate_roots` point by point, bit for bit with the
+/// status, over generated airplanes as Eq. (1)'s columns and with the full model's terms, C_D/C_L given
+/// (some NaN: invalid) and not (Eqs. 11 and 38 not applicable).
+#[test]
+fn roots_only_batch_is_estimate_roots_bit_for_bit() {
+    use phugoid_core::longitudinal::reduce::from_case;
+    let generated = phugoid_suite::generate(2027, 2500);
+    let paper: Vec<_> = generated.iter().map(|g| g.derivatives).collect();
+    let full: Vec<_> = phugoid_suite::generate_full(2027, 2500)
+        .iter()
+        .map(|a| {
+            let mut cd_over_cl = a.case.aero.cd / a.case.aero.cl;
+            if a.case.aero.cl == 0.0 {
+                cd_over_cl = f64::NAN;
+            }
+            (from_case(&a.case, &a.extra).unwrap(), cd_over_cl)
+        })
+        .collect();
+    let sets: [(
+        &str,
+        Vec<phugoid_core::longitudinal::FullDerivatives>,
+        Vec<f64>,
+    ); 2] = [
+        (
+            "Eq. (1)",
+            paper
+                .iter()
+                .map(|&d| phugoid_core::longitudinal::FullDerivatives::paper(d))
+                .collect(),
+            generated
+                .iter()
+                .enumerate()
+                .map(|(i, g)| {
+                    if i % 97 == 5 {
+                        f64::NAN
+                    } else {
+                        g.cd_over_cl.unwrap_or(0.08)
+                    }
+                })
+                .collect(),
+        ),
+        (
+            "full model",
+            full.iter().map(|f| f.0).collect(),
+            full.iter().map(|f| f.1).collect(),
+        ),
+    ];
+    for (what, points, ratio) in &sets {
+        let n = points.len();
+        let base: Vec<_> = points.iter().map(|p| p.base).collect();
+        let columns = Columns::new(&base);
+        let extras: Vec<Vec<f64>> = (0..8)
+            .map(|j| points.iter().map(|p| p.extras()[j]).collect())
+            .collect();
+        let view = if *what == "full model" {
+            columns
+                .view()
+                .with_extras(std::array::from_fn(|j| Some(&extras[j][..])))
+                .unwrap()
+        } else {
+            columns.view()
+        };
+        for cd in [Some(&ratio[..]), None] {
+            for method in Method::APPROXIMATIONS {
+                let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
+                let out = ModeOutput {
+                    re: &mut re,
+                    im: &mut im,
+                    status: &mut st,
+                    vector: None,
+                };
+                batch::approx_phugoid(method, &view, cd, out, &BatchOptions::default()).unwrap();
+                for i in 0..n {
+                    let model = Model {
+                        derivatives: points[i].base,
+                        extras: points[i].extras(),
+                        cd_over_cl: cd.map(|r| r[i]),
+                        scales: None,
+                    };
+                    let nan = f64::NAN.to_bits();
+                    let expected = if model.validate().is_err() {
+                        (nan, nan, Status::InvalidInput.code())
+                    } else {
+                        match phugoid_core::estimate_roots(method, &model) {
+                            Ok(r) => {
+                                let z = r.dominant();
+                                (z.re.to_bits(), z.im.to_bits(), Status::of_roots(&r).code())
+                            }
+                            Err(_) => (nan, nan, Status::NotApplicable.code()),
+                        }
+                    };
+                    assert_eq!(
+                        (re[i].to_bits(), im[i].to_bits(), st[i]),
+                        expected,
+                        "{what}, {method}, C_D/C_L {}, point {i}",
+                        cd.is_some()
+                    );
+                }
+            }
+        }
+    }
+}
