@@ -324,9 +324,9 @@ fn approximation_lanes_are_the_scalar_estimates_bit_for_bit() {
     extras[0][last] = 1e308;
     extras[0][3 + 41 * (edges.len() - 1)] = 1e308;
     extras[2][last - 3] = 0.001;
-    for j in 0..8 {
+    for (j, column) in extras.iter_mut().enumerate() {
         if j != 2 {
-            extras[j][last - 3] = 0.0;
+            column[last - 3] = 0.0;
         }
     }
     let full = cols
