@@ -2,8 +2,8 @@
 
 use super::approx_lanes::roots_pass;
 use super::{
-    exact_phugoid, exact_sensitivities, parallel, BatchOptions, BatchStats, DerivativeColumns,
-    ModeOutput, SensitivityOutput,
+    exact_phugoid, exact_sensitivities, parallel, with_starts, BatchOptions, BatchStats,
+    DerivativeColumns, ModeOutput, SensitivityOutput,
 };
 use crate::approx::{self, Method};
 use crate::error::InputError;
@@ -50,12 +50,7 @@ fn roots_over_chunks(
     options: &BatchOptions,
 ) -> BatchStats {
     let chunk = options.chunk_size.max(1);
-    let jobs: Vec<(usize, ModeOutput)> = out
-        .split(chunk)
-        .into_iter()
-        .enumerate()
-        .map(|(k, o)| (k * chunk, o))
-        .collect();
+    let jobs = with_starts(out.split(chunk), chunk);
     let work = |(start, mut o): (usize, ModeOutput)| {
         let end = start + o.re.len();
         let ratio = cd_over_cl.map(|r| &r[start..end]);
@@ -136,12 +131,7 @@ pub fn approx_sensitivities(
     check_ratio(cols, cd_over_cl)?;
     let full = cols.is_full();
     let chunk = options.chunk_size.max(1);
-    let jobs: Vec<(usize, SensitivityOutput)> = out
-        .split(chunk)
-        .into_iter()
-        .enumerate()
-        .map(|(k, o)| (k * chunk, o))
-        .collect();
+    let jobs = with_starts(out.split(chunk), chunk);
     let nan = Complex64::new(f64::NAN, f64::NAN);
     let work = |(start, mut o): (usize, SensitivityOutput)| {
         let mut stats = BatchStats {
@@ -209,12 +199,7 @@ where
 {
     debug_assert_eq!(cols.len(), out.re.len());
     let chunk = options.chunk_size.max(1);
-    let jobs: Vec<(usize, ModeOutput)> = out
-        .split(chunk)
-        .into_iter()
-        .enumerate()
-        .map(|(k, o)| (k * chunk, o))
-        .collect();
+    let jobs = with_starts(out.split(chunk), chunk);
     let work = |(start, mut o): (usize, ModeOutput)| {
         let mut stats = BatchStats {
             points: o.re.len(),

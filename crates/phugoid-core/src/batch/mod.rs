@@ -104,6 +104,15 @@ pub fn exact_modes(
     Ok(parallel(jobs, options, work))
 }
 
+/// Each of `parts` (consecutive, `chunk` points each but the last) with the index of its first point.
+fn with_starts<O>(parts: Vec<O>, chunk: usize) -> Vec<(usize, O)> {
+    parts
+        .into_iter()
+        .enumerate()
+        .map(|(k, o)| (k * chunk, o))
+        .collect()
+}
+
 /// Map `work` over `jobs` on the pool `options` asks for, summing the stats.
 fn parallel<J, F>(jobs: Vec<J>, options: &BatchOptions, work: F) -> BatchStats
 where

@@ -20,16 +20,7 @@ pub(crate) fn raw_vector(x: &[f64; 8], lr: f64, li: f64) -> ([f64; 12], bool) {
 #[cfg_attr(not(debug_assertions), inline(always))]
 #[cfg_attr(debug_assertions, inline(never))]
 pub(crate) fn raw_vector_lanes<T: Real>(x: &[T; 8], lr: T, li: T) -> ([T; 12], T::Mask) {
-    let zero = T::splat(0.0);
-    let none = Extras {
-        rx_q: zero,
-        rz_q: zero,
-        rz_alpha_dot: zero,
-        rm_alpha_dot: zero,
-        sin: zero,
-        cos: T::splat(1.0),
-    };
-    raw_vector_model::<T, false>(x, &none, lr, li)
+    raw_vector_model::<T, false>(x, &Extras::zero(), lr, li)
 }
 
 /// The closed-form eigenvector of Eq. (1) (`FULL = false`, `e` unused: exactly the arithmetic of the
