@@ -105,3 +105,28 @@ def test_eigenvalues_reuse_too(pool) -> None:
     again = phugoid.eigenvalues("exact", **d)
     assert phugoid.buffer_pool()[1] == 0
     np.testing.assert_array_equal(again, first)
+
+
+def test_fresh_and_reused_outputs_of_a_streamed_size_agree(pool) -> None:
+    # 2x10^5 points: 19.2 MB of vectors, above the size from which a reused or caller's output is written
+    # with streaming stores; a fresh output is mapped chunk by chunk ahead of its writes and written through
+    # the cache. Every path must give the same bits, with one thread and with two.
+    n = 200_000
+    d = generated_airplanes(n, seed=20)
+    for threads in (1, 2):
+        phugoid.buffer_pool(0)
+        phugoid.buffer_pool(256 << 20)
+        fresh = phugoid.exact(**d, threads=threads)
+        kept = (fresh[0].copy(), fresh[1].copy())
+        del fresh
+        gc.collect()
+        assert phugoid.buffer_pool()[1] == n * 16 + n * 96
+        reused = phugoid.exact(**d, threads=threads)
+        assert phugoid.buffer_pool()[1] == 0
+        out = (np.empty(n, complex), np.empty((n, 6), complex), np.empty(n, np.uint8))
+        phugoid.exact(**d, out=out, threads=threads)
+        for got in (reused, out):
+            np.testing.assert_array_equal(got[0], kept[0])
+            np.testing.assert_array_equal(got[1], kept[1])
+        del reused
+        gc.collect()

@@ -4,6 +4,7 @@
 
 use crate::form::Form;
 use crate::inputs::Inputs;
+use crate::populate::{self, Pages};
 use crate::{huge_pages, parallel, pool};
 use phugoid_core::batch::{self, BatchOptions, ModeOutput, VectorStores};
 use phugoid_core::units::{Meters, MetersPerSecond};
@@ -44,13 +45,17 @@ pub(crate) fn run_batch(
     let n = inputs.len();
     // Buffers freed by earlier results ([`pool`]), or zeroed allocations: the operating system maps zero
     // pages lazily, so nothing is written twice.
-    let mut ev = pool::take(n, huge_pages::advise);
+    let (mut ev, ev_pages) = pool::take(n, huge_pages::advise);
     let mut st = vec![0u8; n];
-    let mut vec = vectors.then(|| pool::take(6 * n, huge_pages::advise));
+    let (mut vec, vec_pages) = match vectors.then(|| pool::take(6 * n, huge_pages::advise)) {
+        Some((v, pages)) => (Some(v), pages),
+        None => (None, Pages::Mapped),
+    };
     let dest = Dest {
         ev: &mut ev,
         vectors: vec.as_deref_mut(),
         status: &mut st,
+        pages: [ev_pages, vec_pages],
     };
     run_batch_into(inputs, form, method, mode, dest, per_second, serial)?;
     Ok(Batch {
@@ -65,6 +70,8 @@ pub(crate) struct Dest<'a> {
     pub ev: &'a mut [Complex64],
     pub vectors: Option<&'a mut [Complex64]>,
     pub status: &'a mut [u8],
+    /// Whether `ev` and `vectors` are fresh memory, mapped a chunk at a time ahead of its writes.
+    pub pages: [Pages; 2],
 }
 
 /// [`run_batch`] into `dest` (every element is written).
@@ -87,19 +94,26 @@ pub(crate) fn run_batch_into(
     let scales = soa.scales();
     let cd_over_cl = soa.cd_over_cl();
     // The core sees one chunk at a time: whether to stream (the vectors and the eigenvalues) is decided on
-    // the whole output.
-    let vector_stores = if VectorStores::Auto.streams(n) {
+    // the whole output. Not into fresh pages: a chunk's fresh pages were just zeroed through the cache (by
+    // `populate` or by their faults), and a streaming store would evict the lines it could have written.
+    let fresh = dest.pages.contains(&Pages::Fresh);
+    let vector_stores = if VectorStores::Auto.streams(n) && !fresh {
         VectorStores::Streaming
     } else {
         VectorStores::Cached
     };
+    let [ev_pages, vec_pages] = dest.pages;
     let chunk = |start: usize,
                  ev: &mut [Complex64],
-                 vector: Option<&mut [Complex64]>,
+                 mut vector: Option<&mut [Complex64]>,
                  st: &mut [u8]|
      -> Result<(), (usize, PyErr)> {
         let m = ev.len();
         let end = start + m;
+        populate::ahead_of_writing(ev_pages, ev);
+        if let Some(v) = vector.as_deref_mut() {
+            populate::ahead_of_writing(vec_pages, v);
+        }
         let sub = cols.range(start, end);
         let (mut re, mut im) = (vec![0.0; m], vec![0.0; m]);
         let out = ModeOutput {
@@ -179,6 +193,7 @@ pub(crate) fn run_batch_into(
         ev,
         vectors,
         status: st,
+        pages: _,
     } = dest;
     let result = match vectors {
         Some(v) => parallel::for_chunks(ev, v, 6, st, serial, |start, ev, v, st| {

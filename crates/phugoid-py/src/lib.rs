@@ -30,6 +30,7 @@ mod inputs;
 mod out;
 mod parallel;
 mod pool;
+mod populate;
 mod report;
 mod response;
 mod scalar;

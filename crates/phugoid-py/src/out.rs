@@ -3,6 +3,7 @@
 
 use crate::evaluate::Dest;
 use crate::inputs;
+use crate::populate::Pages;
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use phugoid_core::Complex64;
 use pyo3::exceptions::PyValueError;
@@ -68,6 +69,8 @@ impl BorrowedOut<'_> {
             ev: self.ev.as_slice_mut().map_err(|_| not_c(0))?,
             vectors: Some(self.vectors.as_slice_mut().map_err(|_| not_c(1))?),
             status: self.status.as_slice_mut().map_err(|_| not_c(2))?,
+            // A caller's array: most often one reused call after call, so mapped already.
+            pages: [Pages::Mapped; 2],
         };
         Ok((shapes, dest))
     }

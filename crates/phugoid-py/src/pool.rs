@@ -11,6 +11,7 @@
 //! and gives it back when numpy drops the last array or view of it. Every element of a reused buffer is
 //! overwritten by the call before the array is returned (the batch writes every output element).
 
+use crate::populate::Pages;
 use numpy::ndarray::{ArrayViewD, IxDyn};
 use numpy::PyArrayDyn;
 use phugoid_core::Complex64;
@@ -37,17 +38,17 @@ fn free() -> std::sync::MutexGuard<'static, Vec<Vec<Complex64>>> {
 }
 
 /// A buffer of `n` values: a freed one of that length if there is one, else a new zeroed one (mapped
-/// lazily by the operating system) passed to `fresh`.
-pub fn take(n: usize, fresh: impl FnOnce(&mut [Complex64])) -> Vec<Complex64> {
+/// lazily by the operating system) passed to `fresh`; with which of the two it is.
+pub fn take(n: usize, fresh: impl FnOnce(&mut [Complex64])) -> (Vec<Complex64>, Pages) {
     {
         let mut held = free();
         if let Some(k) = held.iter().position(|v| v.len() == n) {
-            return held.swap_remove(k);
+            return (held.swap_remove(k), Pages::Mapped);
         }
     }
     let mut v = bytemuck::zeroed_vec(n);
     fresh(&mut v);
-    v
+    (v, Pages::Fresh)
 }
 
 /// Keep `v` for reuse if it is large enough and the limit allows, else free it.

@@ -82,7 +82,7 @@ pub(crate) fn sensitivities<'py>(
             .columns()
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
         let n = inputs.len();
-        let mut gradient = pool::take(GRADIENT_LEN * n, huge_pages::advise);
+        let (mut gradient, _) = pool::take(GRADIENT_LEN * n, huge_pages::advise);
         // The phugoid's roots are always solved for (the short period's are found with them); the short
         // period's only when its gradient is asked for.
         let (mut re, mut im, mut st) = (vec![0.0; n], vec![0.0; n], vec![0u8; n]);
