@@ -86,14 +86,15 @@ fn code<T: Real>(s: Status) -> T {
     T::splat(f64::from(s.code()))
 }
 
-/// `(re, im, status code)` of the dominant root by `method` (one [`approx::has_lane_form`]), as
-/// [`ModeOutput::write_roots`] writes an `Ok` of [`approx::estimate_roots`] and NaN with
-/// [`Status::NotApplicable`] for an `Err`; [`Status::InvalidInput`] where `g` is not `valid`.
+/// `(re, im, low, status code)` of the pair by `method` (one [`approx::has_lane_form`]): the dominant root
+/// and the smaller real root as [`crate::mode::PairLanes`] gives them where the method applies and the
+/// roots are finite (an `Ok` of [`approx::estimate_roots`]), NaN with [`Status::NotApplicable`] for an `Err`,
+/// NaN with [`Status::InvalidInput`] where `g` is not `valid`.
 #[inline(always)]
-fn evaluate<T: Verdict>(method: Method, g: &Group<T>) -> (T, T, T) {
+fn evaluate<T: Verdict>(method: Method, g: &Group<T>) -> [T; 4] {
     let nan = T::splat(f64::NAN);
     let Some((pair, why)) = approx::lane_pair(method, &g.x, &g.e, g.rm_u, g.cd_over_cl) else {
-        return (nan, nan, code(Status::NotApplicable));
+        return [nan, nan, nan, code(Status::NotApplicable)];
     };
     let ok = g.valid & !T::fails(why) & pair.finite();
     let status = T::select(
@@ -105,11 +106,139 @@ fn evaluate<T: Verdict>(method: Method, g: &Group<T>) -> (T, T, T) {
         ),
         code(Status::InvalidInput),
     );
-    (
+    [
         T::select(ok, pair.re, nan),
         T::select(ok, pair.im, nan),
+        T::select(ok, pair.low, nan),
         status,
-    )
+    ]
+}
+
+/// Where [`lane_loop`] puts a point's `[re, im, low, status code]` (see [`evaluate`]).
+trait Sink {
+    /// Points `i0..i0 + LANES`.
+    fn lanes(&mut self, i0: usize, v: &[Lanes<LANES>; 4]);
+    /// Point `i`.
+    fn one(&mut self, i: usize, v: &[f64; 4]);
+}
+
+impl Sink for ModeOutput<'_> {
+    #[inline(always)]
+    fn lanes(&mut self, i0: usize, [re, im, _, status]: &[Lanes<LANES>; 4]) {
+        self.re[i0..i0 + LANES].copy_from_slice(&re.0);
+        self.im[i0..i0 + LANES].copy_from_slice(&im.0);
+        for l in 0..LANES {
+            self.status[i0 + l] = status.0[l] as u8;
+        }
+    }
+    #[inline(always)]
+    fn one(&mut self, i: usize, &[re, im, _, status]: &[f64; 4]) {
+        self.re[i] = re;
+        self.im[i] = im;
+        self.status[i] = status as u8;
+    }
+}
+
+/// Every point of the chunk `cols` by `method` (one [`approx::has_lane_form`]) into `sink`, in lane
+/// groups and the remainder one by one; returns the points the lane test of validity did not pass
+/// (written [`Status::InvalidInput`]), for the caller to decide by the scalar rule.
+#[inline(always)]
+fn lane_loop<S: Sink>(
+    method: Method,
+    cols: &DerivativeColumns,
+    full: Option<&FullChunk>,
+    cd_over_cl: Option<&[f64]>,
+    sink: &mut S,
+) -> Vec<usize> {
+    let n = cols.len();
+    let invalid = f64::from(Status::InvalidInput.code());
+    let mut redo = Vec::new();
+    let whole = n - n % LANES;
+    for i0 in (0..whole).step_by(LANES) {
+        let g: Group<Lanes<LANES>> = read(cols, full, cd_over_cl, &At(i0));
+        let v = evaluate(method, &g);
+        sink.lanes(i0, &v);
+        if !Lanes::all(g.valid) {
+            redo.extend((0..LANES).filter(|&l| v[3].0[l] == invalid).map(|l| i0 + l));
+        }
+    }
+    for i in whole..n {
+        let g: Group<f64> = read(cols, full, cd_over_cl, &One(i));
+        let v = evaluate(method, &g);
+        sink.one(i, &v);
+        if !g.valid {
+            redo.push(i);
+        }
+    }
+    redo
+}
+
+/// The pairs of every point of `cols` by `method` (one [`approx::has_lane_form`]) into `out`, through the
+/// batch's lane path ([`roots_pass`] without the scalar decision of the points it rejects): returns those
+/// points (written NaN, [`Status::InvalidInput`]), which the caller decides by the scalar rule
+/// ([`approx::estimate_roots`] of the point's model).
+pub(crate) fn pairs_pass(
+    method: Method,
+    cols: &DerivativeColumns,
+    cd_over_cl: Option<&[f64]>,
+    out: &mut PairOutput,
+) -> Vec<usize> {
+    struct Pass<'a, 'b, 'c> {
+        method: Method,
+        cols: &'a DerivativeColumns<'b>,
+        cd_over_cl: Option<&'a [f64]>,
+        out: &'a mut PairOutput<'c>,
+    }
+    impl Compiled for Pass<'_, '_, '_> {
+        type Out = Vec<usize>;
+        #[inline(always)]
+        fn run(self) -> Vec<usize> {
+            let full = self.cols.is_full().then(|| FullChunk::new(self.cols));
+            lane_loop(
+                self.method,
+                self.cols,
+                full.as_ref(),
+                self.cd_over_cl,
+                self.out,
+            )
+        }
+    }
+    debug_assert!(approx::has_lane_form(method));
+    debug_assert_eq!(out.status.len(), cols.len());
+    simd::best(Pass {
+        method,
+        cols,
+        cd_over_cl,
+        out,
+    })
+}
+
+/// A pair per point as [`pairs_pass`] writes it: the dominant root `re + i im` (`im = 0` for a real
+/// pair), the smaller real root `low` of a real pair, the [`Status`] code; slices of the chunk's length.
+pub(crate) struct PairOutput<'a> {
+    pub re: &'a mut [f64],
+    pub im: &'a mut [f64],
+    pub low: &'a mut [f64],
+    pub status: &'a mut [u8],
+}
+
+impl Sink for PairOutput<'_> {
+    #[inline(always)]
+    fn lanes(&mut self, i0: usize, [re, im, low, status]: &[Lanes<LANES>; 4]) {
+        self.re[i0..i0 + LANES].copy_from_slice(&re.0);
+        self.im[i0..i0 + LANES].copy_from_slice(&im.0);
+        self.low[i0..i0 + LANES].copy_from_slice(&low.0);
+        for l in 0..LANES {
+            self.status[i0 + l] = status.0[l] as u8;
+        }
+    }
+    #[inline(always)]
+    fn one(&mut self, i: usize, &[re, im, low, status]: &[f64; 4]) {
+        self.re[i] = re;
+        self.im[i] = im;
+        self.low[i] = low;
+        self.status[i] = status as u8;
+    }
 }
 
 /// The roots of every point of the chunk `cols` by the approximation `method` into `out` (its `re`,
@@ -151,37 +280,10 @@ fn roots_pass_inline(
     let n = cols.len();
     let full = cols.is_full().then(|| FullChunk::new(cols));
     let full = full.as_ref();
-    let invalid = f64::from(Status::InvalidInput.code());
     // Points the lane test of validity does not pass, decided again by `model_at`.
     let mut redo = Vec::new();
     if approx::has_lane_form(method) {
-        let whole = n - n % LANES;
-        for i0 in (0..whole).step_by(LANES) {
-            let g: Group<Lanes<LANES>> = read(cols, full, cd_over_cl, &At(i0));
-            let (re, im, status) = evaluate(method, &g);
-            out.re[i0..i0 + LANES].copy_from_slice(&re.0);
-            out.im[i0..i0 + LANES].copy_from_slice(&im.0);
-            for l in 0..LANES {
-                out.status[i0 + l] = status.0[l] as u8;
-            }
-            if !Lanes::all(g.valid) {
-                redo.extend(
-                    (0..LANES)
-                        .filter(|&l| status.0[l] == invalid)
-                        .map(|l| i0 + l),
-                );
-            }
-        }
-        for i in whole..n {
-            let g: Group<f64> = read(cols, full, cd_over_cl, &One(i));
-            let (re, im, status) = evaluate(method, &g);
-            out.re[i] = re;
-            out.im[i] = im;
-            out.status[i] = status as u8;
-            if !g.valid {
-                redo.push(i);
-            }
-        }
+        redo = lane_loop(method, cols, full, cd_over_cl, out);
     } else {
         // No lane form (complex arithmetic): point by point on the derivatives read once.
         for i in 0..n {

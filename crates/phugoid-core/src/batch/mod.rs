@@ -42,6 +42,7 @@ mod tests;
 mod vector_pass;
 
 pub use approx::{approx_phugoid, approx_sensitivities, phillips_full_phugoid};
+pub(crate) use approx_lanes::{pairs_pass, PairOutput};
 pub use columns::{DerivativeColumns, ModeOutput};
 pub(crate) use eigenvalues::exact_eigenvalues;
 pub use models::ModelColumns;

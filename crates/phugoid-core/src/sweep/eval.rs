@@ -1,10 +1,10 @@
 //! Evaluation of grid points in parallel, written to rows and then turned into columns.
 
+use super::approx_block::block_roots;
 use super::kernel::{block_eigenvalues, ExactInput};
 use super::table::{Column, ColumnKind, PointFailure, Status, StatusColumn, SweepTable};
 use super::{track_pass, Sweep, SweepError};
 use crate::analysis::damping_split;
-use crate::approx::estimate_roots;
 use crate::handling::{self, Category};
 use crate::mode::Roots;
 use crate::units::ReferenceScales;
@@ -295,12 +295,14 @@ pub(super) fn fill_real_roots(cells: &mut [f64], roots: &Roots) {
     }
 }
 
-/// A point's cells other than the exact method's (which [`exact_cells`] writes): what a dimensional point
-/// resolved to, every approximation, the ratios and the damping split.
+/// A point's cells other than the exact method's (which the tracking pass writes): what a dimensional
+/// point resolved to, every approximation (`approx[k - 1]` the roots of method `k`, `None` where it does
+/// not apply: [`block_roots`]), the ratios and the damping split.
 fn other_cells(
     layout: &Layout,
     model: &Model,
     case: Option<&crate::Case>,
+    approx: impl Iterator<Item = Option<Roots>>,
     row: &mut [f64],
     statuses: &mut [Status],
 ) {
@@ -308,10 +310,10 @@ fn other_cells(
         point_cells(case, row);
     }
     let scales = model.scales;
-    for (k, m) in layout.methods.iter().enumerate().skip(1) {
-        statuses[k] = match estimate_roots(*m, model) {
-            Ok(roots) => fill_mode(&mut row[layout.block(k)], &roots, scales.as_ref()),
-            Err(_) => Status::NotApplicable,
+    for (k, roots) in (1..layout.methods.len()).zip(approx) {
+        statuses[k] = match roots {
+            Some(roots) => fill_mode(&mut row[layout.block(k)], &roots, scales.as_ref()),
+            None => Status::NotApplicable,
         };
     }
     if let Ok((r, split)) = damping_split(model) {
@@ -407,6 +409,16 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                     .collect();
                 let mut exact_ev = vec![None; raw.len()];
                 block_eigenvalues(&inputs, &mut exact_ev);
+                // The approximations of the points with an exact solution (the others report none).
+                let models: Vec<Option<&Model>> = resolved
+                    .iter()
+                    .zip(&exact_ev)
+                    .map(|(r, ev)| match (r, ev) {
+                        (Ok((model, _)), Some(Ok(_))) => Some(model),
+                        _ => None,
+                    })
+                    .collect();
+                let approx = block_roots(&layout.methods[1..], &models);
                 let mut row = vec![f64::NAN; w];
                 let mut st = vec![Status::SolverFailed; m];
                 for (j, r) in resolved.iter().enumerate() {
@@ -421,7 +433,8 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                         (Ok((model, case)), Some(Ok(ev))) => {
                             // Exact: the raw eigenvalues are kept for the tracking pass, which writes
                             // the exact method's cells and status.
-                            other_cells(&layout, model, case.as_ref(), &mut row, &mut st);
+                            let roots = approx.iter().map(|a| a[j]);
+                            other_cells(&layout, model, case.as_ref(), roots, &mut row, &mut st);
                             raw[j] = Some((ev, model.scales));
                             None
                         }

@@ -65,6 +65,7 @@
 //! pass afterwards, so the table is bit-for-bit the same for any number of threads.
 
 mod apply;
+mod approx_block;
 mod eval;
 pub mod figures;
 #[cfg(test)]

@@ -196,3 +196,106 @@ fn exact_columns_are_the_per_point_functions_followed_along_each_line() {
     // The grid crosses the modes' frequencies: continuity re-pairs some points.
     assert!(reassigned > 0);
 }
+
+/// The approximations' cells and statuses (the batch's lane path over each block, the scalar rule where
+/// the lanes reject a point) against each point's model through the scalar `estimate_roots` and
+/// `fill_mode`, bit for bit: a trimmed dimensional sweep with a polar (C_D/C_L given), the full model's
+/// terms swept (climb, alpha-dot), and derivative sweeps with and without C_D/C_L whose R_M,alpha crosses
+/// zero (real pairs, divergence, methods that do not apply); ranges that leave partial lane groups.
+#[test]
+fn approximation_columns_are_the_scalar_estimates_bit_for_bit() {
+    use super::eval::fill_mode;
+    use crate::approx::estimate_roots;
+    use crate::{Method, Model, Status};
+
+    let mut polar = DimensionalSpec::from_case(&Case::mechanics_of_flight());
+    polar.lift_drag = LiftDrag::Polar {
+        polar: DragPolar {
+            cd0: 0.02,
+            oswald: 0.85,
+            aspect_ratio: 6.0,
+        },
+        cl: None,
+    };
+    let plain = DimensionalSpec::from_case(&Case::mechanics_of_flight());
+    let mut no_ratio = Model::paper();
+    no_ratio.cd_over_cl = None;
+    let sweeps = [
+        (
+            CaseSpec::Dimensional(polar),
+            vec![
+                Axis::linear(Parameter::Airspeed, 20.0, 150.0, 37).unwrap(),
+                Axis::log(Parameter::Iyy, 500.0, 50_000.0, 11).unwrap(),
+            ],
+        ),
+        (
+            CaseSpec::Dimensional(plain),
+            vec![
+                Axis::linear(Parameter::ClimbAngle, -0.2, 0.2, 13).unwrap(),
+                Axis::linear(Parameter::CmAlphaDot, -8.0, 0.0, 29).unwrap(),
+            ],
+        ),
+        (
+            // L/D below 1/sqrt(2): Eq. (11)'s pair real, both roots negative.
+            CaseSpec::Dimensional(plain),
+            vec![Axis::log(Parameter::LiftToDrag, 0.2, 30.0, 41).unwrap()],
+        ),
+        (
+            CaseSpec::Derivatives(Model::paper()),
+            vec![Axis::linear(Parameter::RmAlpha, -0.5, 0.05, 523).unwrap()],
+        ),
+        (
+            CaseSpec::Derivatives(no_ratio),
+            vec![Axis::linear(Parameter::RmAlpha, -0.5, 0.05, 261).unwrap()],
+        ),
+    ];
+    let mut seen = [0usize; 5];
+    let mut overdamped = 0;
+    for (case, axes) in sweeps {
+        let sweep = SweepSpec::new(case, axes).build().unwrap();
+        let n = sweep.len();
+        for range in [0..n, 3..n - 2] {
+            let table = sweep.evaluate_range(range.clone()).unwrap();
+            for &method in &sweep.methods()[1..] {
+                let name = method.name();
+                let status = &table.status(method).unwrap().values;
+                let mut names = vec![
+                    format!("{name}_re"),
+                    format!("{name}_im"),
+                    format!("{name}_dominant_re"),
+                    format!("{name}_oscillatory"),
+                    format!("{name}_divergent"),
+                    format!("{name}_damping_ratio"),
+                ];
+                if sweep.has_scales() {
+                    names.push(format!("{name}_period_s"));
+                }
+                let cols: Vec<&Vec<f64>> = names
+                    .iter()
+                    .map(|c| &table.column(c).unwrap().values)
+                    .collect();
+                for (row, i) in range.clone().enumerate() {
+                    if table.status(Method::Exact).unwrap().values[row] == Status::InvalidInput {
+                        continue;
+                    }
+                    let model = sweep.model_at(i).unwrap();
+                    let mut want = vec![f64::NAN; names.len()];
+                    let want_status = match estimate_roots(method, &model) {
+                        Ok(r) => fill_mode(&mut want, &r, model.scales.as_ref()),
+                        Err(_) => Status::NotApplicable,
+                    };
+                    assert_eq!(status[row], want_status, "{name} status at point {i}");
+                    seen[want_status as usize] += 1;
+                    overdamped += usize::from(want[5] >= 1.0);
+                    for (c, w) in cols.iter().zip(&want) {
+                        assert_eq!(c[row].to_bits(), w.to_bits(), "{name} at point {i}");
+                    }
+                }
+            }
+        }
+    }
+    // Oscillatory and real pairs, and methods that do not apply, all arise; real pairs of one sign (whose
+    // damping ratio reads the smaller root) too.
+    assert!(seen[..3].iter().all(|&k| k > 0), "{seen:?}");
+    assert!(overdamped > 0);
+}
