@@ -36,13 +36,25 @@ where
 }
 
 /// CSV rows `0..rows`: `row(out, buf, i)` writes the fields of row `i` (`buf` formats its numbers), the record
-/// is ended here. Blocks of rows are formatted in parallel into memory, then written to `w` in order.
+/// is ended here. Blocks of rows are formatted in parallel into memory ([`format_rows`]), then written to `w`
+/// in order.
 pub fn write_rows<F>(w: &mut dyn Write, rows: usize, row: F) -> Result<(), UserError>
 where
     F: Fn(&mut csv::Writer<Vec<u8>>, &mut ryu::Buffer, usize) -> Result<(), UserError> + Sync,
 {
+    for block in format_rows(rows, row)? {
+        w.write_all(&block)?;
+    }
+    Ok(())
+}
+
+/// The text of [`write_rows`], in blocks of rows formatted in parallel, in order.
+pub fn format_rows<F>(rows: usize, row: F) -> Result<Vec<Vec<u8>>, UserError>
+where
+    F: Fn(&mut csv::Writer<Vec<u8>>, &mut ryu::Buffer, usize) -> Result<(), UserError> + Sync,
+{
     let starts: Vec<usize> = (0..rows).step_by(BLOCK).collect();
-    let blocks: Vec<Result<Vec<u8>, UserError>> = starts
+    starts
         .par_iter()
         .map(|&start| {
             let end = (start + BLOCK).min(rows);
@@ -54,11 +66,7 @@ where
             }
             out.into_inner().map_err(|e| UserError(e.to_string()))
         })
-        .collect();
-    for block in blocks {
-        w.write_all(&block?)?;
-    }
-    Ok(())
+        .collect()
 }
 
 /// Blocks of rows [`write_rows_bounded`] formats at once (on every thread of the pool).

@@ -5,7 +5,7 @@
 use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
 use super::parquet_io::ParquetRows;
-use super::{Sink, Source};
+use super::{Append, Sink, Source};
 use crate::table;
 use crate::UserError;
 use csv::StringRecord;
@@ -150,37 +150,40 @@ impl Rows for CsvRows {
 }
 
 /// The output table as CSV: the input columns, then `<method>_re`, `<method>_im` per method and the two
-/// flags of the exact solution.
-pub struct CsvSink<'w> {
-    w: &'w mut (dyn Write + Send),
+/// flags of the exact solution. A chunk's rows are formatted here, in blocks ([`table::format_rows`]), and
+/// written by a [`CsvOut`].
+pub struct CsvSink {
     /// The number of input columns.
     inputs: usize,
 }
 
-impl<'w> CsvSink<'w> {
-    /// Write the header row of the output.
-    pub fn new(
+/// Where a CSV output's text goes, in order.
+pub struct CsvOut<'w>(&'w mut (dyn Write + Send));
+
+impl CsvSink {
+    /// Write the header row of the output into `w`; the rows follow through the [`CsvOut`].
+    pub fn new<'w>(
         w: &'w mut (dyn Write + Send),
         header: &Header,
         methods: &[Method],
-    ) -> Result<Self, UserError> {
+    ) -> Result<(Self, CsvOut<'w>), UserError> {
         let mut head: Vec<String> = header.names.clone();
         head.extend(result_columns(methods).into_iter().map(|c| c.name));
         table::write_record(w, &head)?;
-        Ok(Self {
-            w,
+        let sink = Self {
             inputs: header.names.len(),
-        })
+        };
+        Ok((sink, CsvOut(w)))
     }
 
-    /// Write a chunk's rows: `input(out, i)` writes row `i`'s input fields, then the results follow.
-    fn write_evaluated<R: Sync>(
-        &mut self,
+    /// Format a chunk's rows: `input(out, i)` writes row `i`'s input fields, then the results follow.
+    fn format_evaluated<R: Sync>(
+        &self,
         chunk: &Evaluated<R>,
         input: impl Fn(&mut csv::Writer<Vec<u8>>, usize) -> Result<(), UserError> + Sync,
-    ) -> Result<(), UserError> {
+    ) -> Result<Vec<Vec<u8>>, UserError> {
         let exact = chunk.exact()?;
-        table::write_rows(self.w, chunk.good.len(), |out, buf, i| {
+        table::format_rows(chunk.good.len(), |out, buf, i| {
             input(out, i)?;
             for k in 0..chunk.results.len() {
                 match chunk.eigenvalue(k, i) {
@@ -209,13 +212,24 @@ impl<'w> CsvSink<'w> {
     }
 }
 
-impl Sink<CsvRows> for CsvSink<'_> {
-    fn write_chunk(&mut self, chunk: &Evaluated<CsvRows>) -> Result<(), UserError> {
+impl Append<Vec<Vec<u8>>> for CsvOut<'_> {
+    fn append(&mut self, blocks: Vec<Vec<u8>>) -> Result<(), UserError> {
+        for block in blocks {
+            self.0.write_all(&block)?;
+        }
+        Ok(())
+    }
+}
+
+impl Sink<CsvRows> for CsvSink {
+    type Encoded = Vec<Vec<u8>>;
+
+    fn encode(&self, chunk: &Evaluated<CsvRows>) -> Result<Vec<Vec<u8>>, UserError> {
         let records = &chunk.rows.records;
         let inputs = self.inputs;
         // A record of another length (a bad row kept by --skip-bad) is written with the header's columns,
         // as the Parquet sink does: empty cells past its end, its extra fields left out.
-        self.write_evaluated(chunk, |out, i| {
+        self.format_evaluated(chunk, |out, i| {
             for j in 0..inputs {
                 out.write_field(records[i].get(j).unwrap_or(""))?;
             }
@@ -224,10 +238,12 @@ impl Sink<CsvRows> for CsvSink<'_> {
     }
 }
 
-impl Sink<ParquetRows> for CsvSink<'_> {
-    fn write_chunk(&mut self, chunk: &Evaluated<ParquetRows>) -> Result<(), UserError> {
+impl Sink<ParquetRows> for CsvSink {
+    type Encoded = Vec<Vec<u8>>;
+
+    fn encode(&self, chunk: &Evaluated<ParquetRows>) -> Result<Vec<Vec<u8>>, UserError> {
         let columns = &chunk.rows.columns;
-        self.write_evaluated(chunk, |out, i| {
+        self.format_evaluated(chunk, |out, i| {
             for c in columns {
                 out.write_field(c.text(i).as_bytes())?;
             }

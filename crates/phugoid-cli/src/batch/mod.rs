@@ -17,8 +17,9 @@
 //! columns column by column, cells parsed or Parquet numbers taken as they are, through the core's
 //! [`phugoid_core::case_file::DerivativeTable`]; a table in another form row by row, each row a core
 //! [`Model`], in parallel) and evaluates the methods with the core's structure-of-arrays batch functions ([`phugoid_core::batch`], parallel inside),
-//! and a [`Sink`] writes the chunk's rows while the next chunk is evaluated. The CSV source and sink are
-//! [`csv_io`]'s.
+//! a [`Sink`] encodes the chunk's rows (CSV text or a Parquet row group, in parallel) while the next chunk
+//! is evaluated, and an [`Append`] adds the encoded chunks to the output in order, in a thread of its own
+//! ([`stream`]). The CSV source and sink are [`csv_io`]'s.
 //!
 //! Nothing is written unless every row is good (or `--skip-bad` is given): a file output goes to a
 //! temporary file beside it, renamed when complete; standard output (and a pipe or device given as `-o`)
@@ -38,7 +39,7 @@ mod parquet_io;
 
 use crate::format::TableFormat;
 use crate::output::write_whole;
-use crate::parquet::Kind;
+use crate::parquet::{EncodedGroup, Kind};
 use crate::UserError;
 use csv_io::{CsvSink, CsvSource};
 use evaluate::{BadRow, Evaluated, Rows};
@@ -131,10 +132,19 @@ pub trait Source: Send {
     fn position(&self) -> u64;
 }
 
-/// Where the evaluated chunks go, in order.
-pub trait Sink<R>: Send {
-    /// Write a chunk's rows and results.
-    fn write_chunk(&mut self, chunk: &Evaluated<R>) -> Result<(), UserError>;
+/// What the evaluated chunks become: each chunk encoded as the output holds it (formatted or compressed,
+/// in parallel, while the chunk before it is appended), for an [`Append`] to add to the output in order.
+pub trait Sink<R>: Sync {
+    /// A chunk as the output holds it.
+    type Encoded: Send;
+    /// Encode a chunk's rows and results.
+    fn encode(&self, chunk: &Evaluated<R>) -> Result<Self::Encoded, UserError>;
+}
+
+/// The output, which takes the encoded chunks in order (on a thread of its own).
+pub trait Append<E>: Send {
+    /// Add a chunk after the ones before it.
+    fn append(&mut self, encoded: E) -> Result<(), UserError>;
 }
 
 /// A CSV table read and every row turned into a model (or the reason it cannot be): the whole table at
@@ -318,13 +328,21 @@ struct Plan<'a> {
     place: &'static str,
 }
 
-/// Stream the rows of `source` through the evaluation into `sink`: the source reads the next chunk in a
-/// thread of its own (handed over when taken: at most three chunks of records live at once), and each chunk
-/// is written while the next one is evaluated. After a bad row
-/// (without `--skip-bad`) nothing more is written, but the rest is read and evaluated to count the bad rows.
-fn stream<S: Source>(
+/// Chunks read ahead of the evaluation, and encoded chunks waiting for the output, beyond the one each
+/// stage is working on: enough slack that a chunk slower in one stage does not stop the others, few
+/// enough that memory stays a handful of chunks.
+const AHEAD: usize = 1;
+
+/// Stream the rows of `source` through the evaluation and `sink`'s encoding into `out`, in four stages
+/// that overlap: the source reads the next chunks in a thread of its own, each chunk is encoded while
+/// the next one is evaluated (both in the thread pool), and the encoded chunks are appended to the
+/// output in a thread of its own, in order. At most [`AHEAD`] chunks wait between two stages. After a
+/// bad row (without `--skip-bad`) nothing more is encoded, but the rest is read and evaluated to count
+/// the bad rows.
+fn stream<S: Source, K: Sink<S::Rows>, A: Append<K::Encoded>>(
     source: S,
-    sink: &mut dyn Sink<S::Rows>,
+    sink: &K,
+    out: &mut A,
     plan: &Plan,
     progress: &Progress,
 ) -> Result<(), UserError> {
@@ -336,7 +354,7 @@ fn stream<S: Source>(
         count: 0,
     };
     std::thread::scope(|scope| {
-        let (tx, rx) = std::sync::mpsc::sync_channel(0);
+        let (tx, rx) = std::sync::mpsc::sync_channel(AHEAD);
         scope.spawn(move || {
             let mut source = source;
             loop {
@@ -350,31 +368,51 @@ fn stream<S: Source>(
                 }
             }
         });
-        let mut pending: Option<Evaluated<S::Rows>> = None;
-        let mut rows = 0u64;
-        loop {
-            let next = rx.recv().unwrap_or(Ok(None))?;
-            let (written, evaluated) = rayon::join(
-                || pending.take().map_or(Ok(()), |c| sink.write_chunk(&c)),
-                || {
-                    next.map(|(r, at)| {
-                        evaluate::evaluate(r, plan.header, plan.methods).map(|c| (c, at))
-                    })
-                    .transpose()
-                },
-            );
-            written?;
-            let Some((mut chunk, at)) = evaluated? else {
-                break;
-            };
-            rows += chunk.rows.len() as u64;
-            tally.note(std::mem::take(&mut chunk.bad));
-            progress.update(rows, at);
-            if !tally.failed() {
-                pending = Some(chunk);
+        let (to_out, from_sink) = std::sync::mpsc::sync_channel::<K::Encoded>(AHEAD);
+        let writer = scope.spawn(move || {
+            for encoded in from_sink {
+                out.append(encoded)?;
             }
-        }
-        if rows == 0 {
+            Ok::<(), UserError>(())
+        });
+        let mut evaluate_all = || -> Result<u64, UserError> {
+            let mut pending: Option<Evaluated<S::Rows>> = None;
+            let mut rows = 0u64;
+            loop {
+                let next = rx.recv().unwrap_or(Ok(None))?;
+                let (encoded, evaluated) = rayon::join(
+                    || pending.take().map(|c| sink.encode(&c)).transpose(),
+                    || {
+                        next.map(|(r, at)| {
+                            evaluate::evaluate(r, plan.header, plan.methods).map(|c| (c, at))
+                        })
+                        .transpose()
+                    },
+                );
+                // The output is gone when its thread stopped on an error: that error is the run's.
+                if let Some(e) = encoded? {
+                    if to_out.send(e).is_err() {
+                        return Ok(rows);
+                    }
+                }
+                let Some((mut chunk, at)) = evaluated? else {
+                    return Ok(rows);
+                };
+                rows += chunk.rows.len() as u64;
+                tally.note(std::mem::take(&mut chunk.bad));
+                progress.update(rows, at);
+                if !tally.failed() {
+                    pending = Some(chunk);
+                }
+            }
+        };
+        let evaluated = evaluate_all();
+        drop(to_out);
+        let written = writer
+            .join()
+            .unwrap_or_else(|_| Err(UserError("internal: the output thread stopped".into())));
+        written?;
+        if evaluated? == 0 {
             return Err(no_rows(plan.file));
         }
         tally.finish(progress)
@@ -444,22 +482,22 @@ fn run_with<S: Source>(
     size: u64,
 ) -> Result<(), UserError>
 where
-    for<'w> CsvSink<'w>: Sink<S::Rows>,
-    ParquetSink: Sink<S::Rows>,
+    CsvSink: Sink<S::Rows, Encoded = Vec<Vec<u8>>>,
+    ParquetSink: Sink<S::Rows, Encoded = Option<EncodedGroup>>,
 {
     let progress = Progress::new(size, args.quiet);
     let result = match (format, args.output.as_deref()) {
         (TableFormat::Parquet, Some(path)) => {
             ParquetSink::create(path, plan.header, kinds, plan.methods, plan.file).and_then(
-                |mut sink| {
-                    stream(source, &mut sink, plan, &progress)?;
-                    sink.finish()
+                |(sink, mut writer)| {
+                    stream(source, &sink, &mut writer, plan, &progress)?;
+                    writer.finish()
                 },
             )
         }
         _ => write_whole(args.output.as_deref(), |w| {
-            let mut sink = CsvSink::new(w, plan.header, plan.methods)?;
-            stream(source, &mut sink, plan, &progress)
+            let (sink, mut out) = CsvSink::new(w, plan.header, plan.methods)?;
+            stream(source, &sink, &mut out, plan, &progress)
         }),
     };
     progress.finish();

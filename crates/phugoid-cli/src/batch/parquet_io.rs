@@ -1,13 +1,15 @@
 //! The Parquet side of `phugoid batch`: a source reading a Parquet table chunk by chunk ([`Chunks`]:
-//! numbers as numbers, string columns as text, nulls as empty cells) and a sink writing each chunk as a
-//! row group of a Parquet table (the input columns in their types, CSV input columns as text, then the
+//! numbers as numbers, string columns as text, nulls as empty cells) and a sink encoding each chunk as a
+//! row group of a Parquet table (appended by the table's writer) (the input columns in their types, CSV input columns as text, then the
 //! results as float64 and booleans).
 
 use super::csv_io::CsvRows;
 use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
-use super::{Sink, Source};
-use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Utf8, Values};
+use super::{Append, Sink, Source};
+use crate::parquet::{
+    Cells, Chunks, EncodedGroup, Field, GroupEncoder, Kind, TableReader, TableWriter, Utf8, Values,
+};
 use crate::UserError;
 use phugoid_core::{Method, Model, Status};
 use rayon::prelude::*;
@@ -124,23 +126,25 @@ impl Rows for ParquetRows {
 }
 
 /// The output table as Parquet: the input columns, then `<method>_re`, `<method>_im` (float64) per method
-/// and the exact solution's two flags (booleans), one row group per chunk.
+/// and the exact solution's two flags (booleans), one row group per chunk, encoded here and appended to
+/// the file by its [`TableWriter`].
 pub struct ParquetSink {
-    writer: TableWriter,
+    encoder: GroupEncoder,
     /// The number of input columns.
     inputs: usize,
 }
 
 impl ParquetSink {
     /// Start the table at `path`: input columns `header.names` stored as `kinds` (text for a CSV input),
-    /// then the results of `methods`; the metadata names the input `file`.
+    /// then the results of `methods`; the metadata names the input `file`. The writer appends the
+    /// encoded chunks and finishes the file ([`TableWriter::finish`]).
     pub fn create(
         path: &Path,
         header: &Header,
         kinds: &[Kind],
         methods: &[Method],
         file: &str,
-    ) -> Result<Self, UserError> {
+    ) -> Result<(Self, TableWriter), UserError> {
         let mut fields: Vec<Field> = header
             .names
             .iter()
@@ -155,26 +159,23 @@ impl ParquetSink {
             format!("phugoid batch of {file}"),
             "eigenvalues per unit dimensionless time tau = 2 V0 t / cbar (Eq. 3)".to_string(),
         ];
-        Ok(Self {
-            writer: TableWriter::create(path, &fields, &header_lines)?,
+        let writer = TableWriter::create(path, &fields, &header_lines)?;
+        let sink = Self {
+            encoder: writer.encoder(),
             inputs: header.names.len(),
-        })
+        };
+        Ok((sink, writer))
     }
 
-    /// Write the footer and rename the table over its target.
-    pub fn finish(self) -> Result<(), UserError> {
-        self.writer.finish()
-    }
-
-    /// Write a chunk: `input` holds its input columns, then the results follow: each method's
+    /// Encode a chunk: `input` holds its input columns, then the results follow: each method's
     /// eigenvalue where [`Evaluated::eigenvalue`] reports one (null elsewhere), the flags where
     /// [`Evaluated::exact_flags`] does, built as the column writer takes them (the given values and
     /// each row's definition level), the columns in parallel.
-    fn write_evaluated<R: Sync>(
-        &mut self,
+    fn encode_evaluated<R: Sync>(
+        &self,
         chunk: &Evaluated<R>,
         input: Vec<Cells>,
-    ) -> Result<(), UserError> {
+    ) -> Result<Option<EncodedGroup>, UserError> {
         let n = chunk.good.len();
         let exact = chunk.exact()?;
         // Row by row as [`Evaluated::eigenvalue`] reports, over the columns' slices; a NaN is null as in
@@ -217,19 +218,27 @@ impl ParquetSink {
         );
         cells.push(Cells::FlagLevels(&oscillatory, &flag_levels));
         cells.push(Cells::FlagLevels(&divergent, &flag_levels));
-        self.writer.write(&cells)
+        self.encoder.encode(&cells)
+    }
+}
+
+impl Append<Option<EncodedGroup>> for TableWriter {
+    fn append(&mut self, group: Option<EncodedGroup>) -> Result<(), UserError> {
+        group.map_or(Ok(()), |g| TableWriter::append(self, g))
     }
 }
 
 impl Sink<CsvRows> for ParquetSink {
-    fn write_chunk(&mut self, chunk: &Evaluated<CsvRows>) -> Result<(), UserError> {
+    type Encoded = Option<EncodedGroup>;
+
+    fn encode(&self, chunk: &Evaluated<CsvRows>) -> Result<Option<EncodedGroup>, UserError> {
         let records = &chunk.rows.records;
         // A short record (a bad row kept by --skip-bad) has empty cells past its end.
         let text: Vec<Vec<&str>> = (0..self.inputs)
             .map(|j| records.iter().map(|r| r.get(j).unwrap_or("")).collect())
             .collect();
         let input = text.iter().map(|c| Cells::Text(c)).collect();
-        self.write_evaluated(chunk, input)
+        self.encode_evaluated(chunk, input)
     }
 }
 
@@ -268,9 +277,11 @@ impl<'a> Input<'a> {
 }
 
 impl Sink<ParquetRows> for ParquetSink {
-    fn write_chunk(&mut self, chunk: &Evaluated<ParquetRows>) -> Result<(), UserError> {
+    type Encoded = Option<EncodedGroup>;
+
+    fn encode(&self, chunk: &Evaluated<ParquetRows>) -> Result<Option<EncodedGroup>, UserError> {
         let inputs: Vec<Input> = chunk.rows.columns.iter().map(Input::of).collect();
         let cells = inputs.iter().map(Input::cells).collect();
-        self.write_evaluated(chunk, cells)
+        self.encode_evaluated(chunk, cells)
     }
 }

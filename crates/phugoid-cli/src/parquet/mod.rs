@@ -35,7 +35,7 @@ pub mod read;
 pub mod write;
 
 pub use read::{Chunks, TableReader, Utf8, Values};
-pub use write::TableWriter;
+pub use write::{EncodedGroup, GroupEncoder, TableWriter};
 
 use phugoid_core::sweep::ColumnKind;
 use phugoid_core::Status;

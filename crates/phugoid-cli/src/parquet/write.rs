@@ -13,7 +13,7 @@ use parquet::data_type::ByteArray;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::{WriterProperties, WriterPropertiesPtr};
 use parquet::file::writer::{SerializedFileWriter, SerializedPageWriter, TrackedWrite};
-use parquet::schema::types::{ColumnDescPtr, ColumnPath, Type};
+use parquet::schema::types::{ColumnDescPtr, ColumnPath, SchemaDescPtr, SchemaDescriptor, Type};
 use phugoid_core::Status;
 use rayon::prelude::*;
 use std::fs::File;
@@ -30,6 +30,8 @@ pub struct TableWriter {
     kinds: Vec<Kind>,
     names: Vec<String>,
     writer: SerializedFileWriter<BufWriter<File>>,
+    /// The writer's schema, shared with the encoders.
+    schema: SchemaDescPtr,
     /// The file's properties with the text columns' dictionaries off: a text column chunk whose cells
     /// hardly repeat is written with these ([`repeats`]).
     plain_text: WriterPropertiesPtr,
@@ -123,9 +125,11 @@ impl TableWriter {
         let plain_text = Arc::new(builder(false)?.build());
         let pending = PendingFile::beside(target, ".parquet")?;
         let file = pending.file.as_file().try_clone().map_err(|e| fail(&e))?;
+        let schema = Arc::new(schema);
+        let descriptor = Arc::new(SchemaDescriptor::new(schema.clone()));
         let writer = SerializedFileWriter::new(
             BufWriter::with_capacity(BUFFER, file),
-            Arc::new(schema),
+            schema,
             Arc::new(props.build()),
         )
         .map_err(|e| fail(&e))?;
@@ -134,6 +138,7 @@ impl TableWriter {
             kinds: fields.iter().map(|f| f.kind).collect(),
             names: fields.iter().map(|f| f.name.clone()).collect(),
             writer,
+            schema: descriptor,
             plain_text,
             pending,
         })
@@ -142,6 +147,81 @@ impl TableWriter {
     /// Write one chunk as a row group: `columns` in the fields' order and kinds, all of one length.
     /// An empty chunk writes nothing.
     pub fn write(&mut self, columns: &[Cells]) -> Result<(), UserError> {
+        match self.encoder().encode(columns)? {
+            Some(group) => self.append(group),
+            None => Ok(()),
+        }
+    }
+
+    /// What encodes this table's row groups ([`GroupEncoder::encode`]), apart from the file: a chunk
+    /// can be encoded while the one before it is appended ([`TableWriter::append`]) on another thread.
+    pub fn encoder(&self) -> GroupEncoder {
+        GroupEncoder {
+            target: self.target.clone(),
+            kinds: self.kinds.clone(),
+            names: self.names.clone(),
+            schema: self.schema.clone(),
+            props: self.writer.properties().clone(),
+            plain_text: self.plain_text.clone(),
+        }
+    }
+
+    /// Append an encoded row group ([`GroupEncoder::encode`] of this table's encoder) to the file, after
+    /// the ones appended before it.
+    pub fn append(&mut self, group: EncodedGroup) -> Result<(), UserError> {
+        let target = &self.target;
+        let mut row_group = self
+            .writer
+            .next_row_group()
+            .map_err(|e| fail_at(target, &e))?;
+        for (bytes, close) in group.columns {
+            row_group
+                .append_column(&bytes, close)
+                .map_err(|e| fail_at(target, &e))?;
+        }
+        row_group.close().map_err(|e| fail_at(target, &e))?;
+        // What the file has so far goes to disk while the next chunks are evaluated.
+        self.pending.sync_behind();
+        Ok(())
+    }
+
+    /// Write the footer, flush, and rename the file over the target.
+    pub fn finish(self) -> Result<(), UserError> {
+        let Self {
+            target,
+            writer,
+            pending,
+            ..
+        } = self;
+        let buffered = writer.into_inner().map_err(|e| fail_at(&target, &e))?;
+        let file = buffered
+            .into_inner()
+            .map_err(|e| fail_at(&target, &e.into_error()))?;
+        drop(file);
+        pending.commit(&target)
+    }
+}
+
+/// A table's row-group encoding: its schema and properties, without the file.
+#[derive(Clone)]
+pub struct GroupEncoder {
+    target: PathBuf,
+    kinds: Vec<Kind>,
+    names: Vec<String>,
+    schema: SchemaDescPtr,
+    props: WriterPropertiesPtr,
+    plain_text: WriterPropertiesPtr,
+}
+
+/// A row group encoded and compressed in memory, column by column, ready for [`TableWriter::append`].
+pub struct EncodedGroup {
+    columns: Vec<(Bytes, ColumnCloseResult)>,
+}
+
+impl GroupEncoder {
+    /// Encode one chunk as a row group: `columns` in the fields' order and kinds, all of one length;
+    /// `None` for an empty chunk (nothing to write).
+    pub fn encode(&self, columns: &[Cells]) -> Result<Option<EncodedGroup>, UserError> {
         if columns.len() != self.kinds.len() {
             return Err(UserError(format!(
                 "internal: {} columns given for the {} of {}",
@@ -162,54 +242,23 @@ impl TableWriter {
             }
         }
         if rows == 0 {
-            return Ok(());
+            return Ok(None);
         }
-        let target = &self.target;
-        let schema = self.writer.schema_descr();
-        let props = self.writer.properties();
         // Each column is encoded and compressed into memory on its own thread, then the chunks are
         // appended in order: the file is the same whatever the thread count.
-        let encoded: Vec<parquet::errors::Result<(Bytes, ColumnCloseResult)>> = columns
+        let columns = columns
             .par_iter()
             .enumerate()
             .map(|(j, cells)| {
                 let props = match repeats(cells) {
                     Some(false) => &self.plain_text,
-                    _ => props,
+                    _ => &self.props,
                 };
-                encode(cells, schema.column(j), props.clone())
+                encode(cells, self.schema.column(j), props.clone())
             })
-            .collect();
-        let mut group = self
-            .writer
-            .next_row_group()
-            .map_err(|e| fail_at(target, &e))?;
-        for chunk in encoded {
-            let (bytes, close) = chunk.map_err(|e| fail_at(target, &e))?;
-            group
-                .append_column(&bytes, close)
-                .map_err(|e| fail_at(target, &e))?;
-        }
-        group.close().map_err(|e| fail_at(target, &e))?;
-        // What the file has so far goes to disk while the next chunks are evaluated.
-        self.pending.sync_behind();
-        Ok(())
-    }
-
-    /// Write the footer, flush, and rename the file over the target.
-    pub fn finish(self) -> Result<(), UserError> {
-        let Self {
-            target,
-            writer,
-            pending,
-            ..
-        } = self;
-        let buffered = writer.into_inner().map_err(|e| fail_at(&target, &e))?;
-        let file = buffered
-            .into_inner()
-            .map_err(|e| fail_at(&target, &e.into_error()))?;
-        drop(file);
-        pending.commit(&target)
+            .collect::<parquet::errors::Result<Vec<_>>>()
+            .map_err(|e| fail_at(&self.target, &e))?;
+        Ok(Some(EncodedGroup { columns }))
     }
 }
 
