@@ -159,7 +159,13 @@ def main():
                 inp = os.path.join(a.dir, f"in-{rows}.parquet")
                 generate_parquet(inp, csv_in)
             out = os.path.join(a.dir, f"out-{rows}.{fmt}")
-            runs = [run_measured([a.binary, "batch", inp, "-o", out], a.limit_mb) for _ in range(a.repeat)]
+            runs = []
+            for _ in range(a.repeat):
+                # A new file each run, as pyarrow's: replacing the last run's output would add the deletion
+                # of its blocks (the rename over it) to the time.
+                if os.path.exists(out):
+                    os.remove(out)
+                runs.append(run_measured([a.binary, "batch", inp, "-o", out], a.limit_mb))
             wall, _, cpu = min(runs)
             rss = max(r for _, r, _ in runs)
             mb = lambda p: os.path.getsize(p) / 1e6
