@@ -503,6 +503,7 @@ fn a_parquet_tables_header_errors_name_its_schema_and_a_nan_input_cell_stays_nan
     let col = r.names().iter().position(|n| n == "w").unwrap();
     match &r.row_group(0).unwrap()[col] {
         Values::Real(v) => {
+            let v = v.to_options();
             assert!(v[0].is_some_and(f64::is_nan), "{v:?}");
             assert_eq!(v[1..], [None, Some(1.5)]);
         }

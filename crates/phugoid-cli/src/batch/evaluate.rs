@@ -55,15 +55,6 @@ impl ValueColumn {
         let given = given.contains(&false).then_some(given);
         (Self { values, given }, bad)
     }
-
-    /// A column of numbers with their nulls.
-    pub fn of_numbers(cells: &[Option<f64>]) -> Self {
-        let values = cells.iter().map(|x| x.unwrap_or(0.0)).collect();
-        let given = cells
-            .contains(&None)
-            .then(|| cells.iter().map(Option::is_some).collect());
-        Self { values, given }
-    }
 }
 
 /// The case columns of a chunk, and the rows whose cells already make them bad.

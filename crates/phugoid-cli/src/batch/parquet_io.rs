@@ -8,7 +8,8 @@ use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
 use super::{Append, Sink, Source};
 use crate::parquet::{
-    Cells, Chunks, EncodedGroup, Field, GroupEncoder, Kind, TableReader, TableWriter, Utf8, Values,
+    Cells, Chunks, EncodedGroup, Field, GroupEncoder, Kind, Reals, TableReader, TableWriter, Utf8,
+    Values,
 };
 use crate::UserError;
 use phugoid_core::{Method, Model, Status};
@@ -118,7 +119,13 @@ impl Rows for ParquetRows {
         CaseValues::by_column(cases.len(), vec![None; self.len()], |j| {
             let c = cases[j];
             match &self.columns[c] {
-                Values::Real(v) => (ValueColumn::of_numbers(v), Vec::new()),
+                Values::Real(v) => (
+                    ValueColumn {
+                        values: v.values.clone(),
+                        given: v.given.clone(),
+                    },
+                    Vec::new(),
+                ),
                 other => ValueColumn::collect((0..other.len()).map(|i| self.value(header, c, i))),
             }
         })
@@ -245,7 +252,7 @@ impl Sink<CsvRows> for ParquetSink {
 /// An input column of a Parquet table as the writer takes it.
 enum Input<'a> {
     /// Reals with their nulls (a NaN cell stays NaN).
-    Real(&'a [Option<f64>]),
+    Real(&'a Reals),
     /// Flags (1, 0, NaN for null).
     Flag(Vec<f64>),
     Integer(&'a [Option<i64>]),
@@ -268,7 +275,7 @@ impl<'a> Input<'a> {
 
     fn cells(&self) -> Cells<'_> {
         match self {
-            Input::Real(v) => Cells::Nullable(v),
+            Input::Real(v) => Cells::Reals(v),
             Input::Flag(v) => Cells::Flag(v),
             Input::Integer(v) => Cells::Integer(v),
             Input::Text(v) => Cells::Utf8(v),

@@ -34,7 +34,7 @@ mod guard;
 pub mod read;
 pub mod write;
 
-pub use read::{Chunks, TableReader, Utf8, Values};
+pub use read::{Chunks, Reals, TableReader, Utf8, Values};
 pub use write::{EncodedGroup, GroupEncoder, TableWriter};
 
 use phugoid_core::sweep::ColumnKind;
@@ -103,6 +103,8 @@ pub enum Cells<'a> {
     Real(&'a [f64]),
     /// Real values with their nulls (a carried-through input column): `None` is null, a NaN stays NaN.
     Nullable(&'a [Option<f64>]),
+    /// Real values as read from a Parquet table: null where not given, a NaN stays NaN.
+    Reals(&'a Reals),
     /// Flags as the core stores them: NaN null, `0.0` false, anything else true.
     Flag(&'a [f64]),
     /// Real values of the given cells only, with each row's definition level (`1` given, `0` null):
@@ -135,6 +137,7 @@ impl<'a> Cells<'a> {
             Cells::Real(v) | Cells::Flag(v) => v.len(),
             Cells::RealLevels(_, levels) | Cells::FlagLevels(_, levels) => levels.len(),
             Cells::Nullable(v) => v.len(),
+            Cells::Reals(v) => v.len(),
             Cells::Integer(v) => v.len(),
             Cells::Status(v) => v.len(),
             Cells::Text(v) => v.len(),
@@ -150,7 +153,9 @@ impl<'a> Cells<'a> {
     /// The kind of column these cells fill.
     pub fn kind(&self) -> Kind {
         match self {
-            Cells::Real(_) | Cells::Nullable(_) | Cells::RealLevels(..) => Kind::Real,
+            Cells::Real(_) | Cells::Nullable(_) | Cells::Reals(_) | Cells::RealLevels(..) => {
+                Kind::Real
+            }
             Cells::Flag(_) | Cells::FlagLevels(..) => Kind::Flag,
             Cells::Integer(_) => Kind::Integer,
             Cells::Status(_) => Kind::Status,

@@ -14,7 +14,7 @@ use std::fs::File;
 use std::path::Path;
 
 /// Values read per call of the column reader.
-const BATCH: usize = 8192;
+pub(crate) const BATCH: usize = 8192;
 
 /// What a column holds, by its physical and logical types.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -29,13 +29,56 @@ enum ReadKind {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Values {
     /// FLOAT or DOUBLE columns, as doubles.
-    Real(Vec<Option<f64>>),
+    Real(Reals),
     /// INT32 or INT64 columns.
     Integer(Vec<Option<i64>>),
     /// BOOLEAN columns.
     Flag(Vec<Option<bool>>),
     /// UTF-8 string columns.
     Text(Vec<Option<Utf8>>),
+}
+
+/// A real column's cells as the batch's columns and the column writer take them: every row's value and
+/// which rows are given (no `Option` per cell).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reals {
+    /// Per row its value, `0.0` where null.
+    pub values: Vec<f64>,
+    /// Per row whether it is given (not null); `None` where every row is.
+    pub given: Option<Vec<bool>>,
+}
+
+impl Reals {
+    /// Cells as options, `None` null.
+    pub fn from_options(cells: &[Option<f64>]) -> Self {
+        Self {
+            values: cells.iter().map(|x| x.unwrap_or(0.0)).collect(),
+            given: cells
+                .contains(&None)
+                .then(|| cells.iter().map(Option::is_some).collect()),
+        }
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// True when there are no rows.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// Row `i`, `None` where null.
+    pub fn get(&self, i: usize) -> Option<f64> {
+        let given = self.given.as_ref().is_none_or(|g| g[i]);
+        given.then(|| self.values[i])
+    }
+
+    /// The cells as options, `None` null.
+    pub fn to_options(&self) -> Vec<Option<f64>> {
+        (0..self.len()).map(|i| self.get(i)).collect()
+    }
 }
 
 /// A text cell as read: bytes checked to be UTF-8, shared with the buffer they were decoded from (a
@@ -88,7 +131,7 @@ impl Values {
     /// Row `i` as a number: a real or integer cell; `None` where null (and for a flag or text column).
     pub fn number(&self, i: usize) -> Option<f64> {
         match self {
-            Values::Real(v) => v[i],
+            Values::Real(v) => v.get(i),
             // Integers beyond 2^53 round as a CSV cell with the same digits would.
             Values::Integer(v) => v[i].map(|x| x as f64),
             Values::Flag(_) | Values::Text(_) => None,
@@ -99,7 +142,7 @@ impl Values {
     /// the integer's digits, `true`/`false`, or the text.
     pub fn text(&self, i: usize) -> Cow<'_, str> {
         match self {
-            Values::Real(v) => v[i].map_or(Cow::Borrowed(""), |x| {
+            Values::Real(v) => v.get(i).map_or(Cow::Borrowed(""), |x| {
                 Cow::Owned(crate::table::number(&mut ryu::Buffer::new(), x).to_owned())
             }),
             Values::Integer(v) => v[i].map_or(Cow::Borrowed(""), |x| Cow::Owned(x.to_string())),
@@ -360,15 +403,16 @@ fn read_values(
     let err = |e: parquet::errors::ParquetError| e.to_string();
     Ok(match (kind, reader) {
         (ReadKind::Real, ColumnReader::DoubleColumnReader(r)) => {
-            Values::Real(read_column(r, rows, optional).map_err(err)?)
+            let (values, given) = read_dense(r, rows, optional).map_err(err)?;
+            Values::Real(Reals { values, given })
         }
-        (ReadKind::Real, ColumnReader::FloatColumnReader(r)) => Values::Real(
-            read_column(r, rows, optional)
-                .map_err(err)?
-                .into_iter()
-                .map(|x| x.map(f64::from))
-                .collect(),
-        ),
+        (ReadKind::Real, ColumnReader::FloatColumnReader(r)) => {
+            let (values, given) = read_dense(r, rows, optional).map_err(err)?;
+            Values::Real(Reals {
+                values: values.into_iter().map(f64::from).collect(),
+                given,
+            })
+        }
         (ReadKind::Integer, ColumnReader::Int32ColumnReader(r)) => Values::Integer(
             read_column(r, rows, optional)
                 .map_err(err)?
@@ -400,6 +444,45 @@ fn read_values(
         }
         _ => return Err("the column's type changed: expected one type".into()),
     })
+}
+
+/// The next `rows` rows of one column: every row's value (the default where null) and, where some row
+/// is null, which rows are given.
+fn read_dense<T: DataType>(
+    reader: &mut parquet::column::reader::ColumnReaderImpl<T>,
+    rows: usize,
+    optional: bool,
+) -> parquet::errors::Result<(Vec<T::T>, Option<Vec<bool>>)>
+where
+    T::T: Default,
+{
+    let mut out = Vec::with_capacity(rows);
+    let mut given: Option<Vec<bool>> = None;
+    let mut def = Vec::with_capacity(BATCH);
+    let mut values = Vec::with_capacity(BATCH);
+    while out.len() < rows {
+        def.clear();
+        values.clear();
+        let want = BATCH.min(rows - out.len());
+        let (records, _, _) = reader.read_records(want, Some(&mut def), None, &mut values)?;
+        if records == 0 {
+            break;
+        }
+        let levels = &def[..records.min(def.len())];
+        if !optional || (given.is_none() && levels.iter().all(|&d| d > 0)) {
+            // Every row given (the common case): the values are the rows.
+            out.extend(values.drain(..records.min(values.len())));
+            continue;
+        }
+        let g = given.get_or_insert_with(|| vec![true; out.len()]);
+        let mut next = values.drain(..);
+        for &d in levels {
+            let cell = if d > 0 { next.next() } else { None };
+            g.push(cell.is_some());
+            out.push(cell.unwrap_or_default());
+        }
+    }
+    Ok((out, given))
 }
 
 /// The next `rows` rows of one column, nulls as `None`.

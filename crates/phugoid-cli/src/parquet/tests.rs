@@ -77,7 +77,7 @@ fn what_is_written_reads_back_bit_for_bit_with_nulls_and_metadata() {
     let Values::Real(x) = &g[0] else {
         panic!("{:?}", g[0])
     };
-    let bits: Vec<Option<u64>> = x.iter().map(|v| v.map(f64::to_bits)).collect();
+    let bits: Vec<Option<u64>> = x.to_options().iter().map(|v| v.map(f64::to_bits)).collect();
     assert_eq!(
         bits,
         [
@@ -327,4 +327,53 @@ fn text_is_dictionary_encoded_only_where_its_cells_repeat() {
         let read: Vec<&str> = read.iter().map(|c| c.as_ref().unwrap().as_str()).collect();
         assert_eq!(read, cells.iter().map(String::as_str).collect::<Vec<_>>());
     }
+}
+
+/// A real column read as values and a given mask: nulls first met past the reader's first batch, in
+/// the middle of a row group, and none in another group; written back as read (`Cells::Reals`), the same
+/// cells, their NaN and the bits of every value kept.
+#[test]
+fn reals_keep_their_nulls_and_bits_across_the_readers_batches() {
+    let dir = tempfile::tempdir().unwrap();
+    let fields = vec![Field::new("x", Kind::Real, "-", "")];
+    let n = 3 * read::BATCH + 17;
+    let with_nulls: Vec<Option<f64>> = (0..n)
+        .map(|i| match i {
+            _ if i > read::BATCH + 5 && i % 11 == 0 => None,
+            _ if i % 97 == 0 => Some(f64::NAN),
+            _ => Some((i as f64 - 7.5) * 1e-3),
+        })
+        .collect();
+    let without: Vec<Option<f64>> = (0..n).map(|i| Some(-(i as f64))).collect();
+    let bits =
+        |v: &[Option<f64>]| -> Vec<Option<u64>> { v.iter().map(|x| x.map(f64::to_bits)).collect() };
+    let first = dir.path().join("a.parquet");
+    let mut w = TableWriter::create(&first, &fields, &[]).unwrap();
+    w.write(&[Cells::Nullable(&with_nulls)]).unwrap();
+    w.write(&[Cells::Nullable(&without)]).unwrap();
+    w.finish().unwrap();
+    let read = |path: &Path| -> Vec<Reals> {
+        let table = TableReader::open(path).unwrap();
+        (0..table.row_groups())
+            .map(|g| match table.row_group(g).unwrap().remove(0) {
+                Values::Real(r) => r,
+                other => panic!("reals expected, got {other:?}"),
+            })
+            .collect()
+    };
+    let groups = read(&first);
+    assert_eq!(bits(&groups[0].to_options()), bits(&with_nulls));
+    assert_eq!(bits(&groups[1].to_options()), bits(&without));
+    assert!(groups[0].given.is_some() && groups[1].given.is_none());
+    // Written back from what was read: the same file content.
+    let second = dir.path().join("b.parquet");
+    let mut w = TableWriter::create(&second, &fields, &[]).unwrap();
+    for r in &groups {
+        w.write(&[Cells::Reals(r)]).unwrap();
+    }
+    w.finish().unwrap();
+    assert_eq!(
+        std::fs::read(&first).unwrap(),
+        std::fs::read(&second).unwrap()
+    );
 }

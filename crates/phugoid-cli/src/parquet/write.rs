@@ -341,6 +341,23 @@ fn encode(
                 def.extend(v.iter().map(|x| i16::from(x.is_some())));
                 w.write_batch(&values, Some(&def), None)?;
             }
+            (Cells::Reals(r), ColumnWriter::DoubleColumnWriter(w)) => match &r.given {
+                // Every row given: the values as they are, without a copy.
+                None => {
+                    def.resize(r.len(), 1);
+                    w.write_batch(&r.values, Some(&def), None)?;
+                }
+                Some(given) => {
+                    let values: Vec<f64> = r
+                        .values
+                        .iter()
+                        .zip(given)
+                        .filter_map(|(&x, &g)| g.then_some(x))
+                        .collect();
+                    def.extend(given.iter().map(|&g| i16::from(g)));
+                    w.write_batch(&values, Some(&def), None)?;
+                }
+            },
             (Cells::Flag(v), ColumnWriter::BoolColumnWriter(w)) => {
                 let mut values = Vec::with_capacity(v.len());
                 for &x in *v {
@@ -410,7 +427,11 @@ fn encode(
 fn encoded_size(cells: &Cells) -> usize {
     let n = cells.len();
     match cells {
-        Cells::Real(_) | Cells::Nullable(_) | Cells::RealLevels(..) | Cells::Integer(_) => 8 * n,
+        Cells::Real(_)
+        | Cells::Nullable(_)
+        | Cells::Reals(_)
+        | Cells::RealLevels(..)
+        | Cells::Integer(_) => 8 * n,
         Cells::Flag(_) | Cells::FlagLevels(..) => n.div_ceil(8),
         Cells::Status(_) => n,
         Cells::Text(v) => v.iter().map(|s| s.len() + 4).sum(),
