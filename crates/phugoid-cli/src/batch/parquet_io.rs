@@ -193,14 +193,16 @@ impl ParquetSink {
             let mc = &chunk.results[c / 2];
             let source = if c.is_multiple_of(2) { &mc.re } else { &mc.im };
             let mut levels = Vec::with_capacity(n);
-            let mut values = Vec::with_capacity(n);
+            // Every value stored, the next one over it unless given: no branch on a row's status.
+            let mut values = vec![0.0; n];
+            let mut given_count = 0;
             for ((&good, &status), &x) in chunk.good.iter().zip(&mc.status).zip(source) {
-                let given = good && status == oscillatory_code && !x.is_nan();
+                let given = good & (status == oscillatory_code) & !x.is_nan();
                 levels.push(i16::from(given));
-                if given {
-                    values.push(x);
-                }
+                values[given_count] = x;
+                given_count += usize::from(given);
             }
+            values.truncate(given_count);
             (values, levels)
         };
         let results: Vec<(Vec<f64>, Vec<i16>)> = (0..2 * chunk.results.len())
