@@ -181,3 +181,38 @@ fn columns_and_rows_give_the_same_bytes_and_the_same_bad_rows() {
         }
     }
 }
+
+/// A chunk longer than the parts it is read in (the core batch's own chunk, 4096 rows): bad rows of
+/// every kind in every part, skipped where row by row skips them (the same file: a bad row's results are
+/// empty cells) and told the same.
+#[test]
+fn bad_rows_keep_their_lines_in_every_part_of_a_chunk() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut t = format!("{HEADER}\n");
+    for _ in 0..600 {
+        for r in ROWS {
+            t.push_str(r);
+            t.push('\n');
+        }
+    }
+    std::fs::write(dir.path().join("t.csv"), t).unwrap();
+    for output in ["o.csv", "o.parquet"] {
+        let run = |row_by_row: bool| {
+            let target = format!("{}{output}", if row_by_row { "r" } else { "c" });
+            let out = batch(
+                dir.path(),
+                &["t.csv", "-o", target.as_str(), "--skip-bad"],
+                row_by_row,
+                16384,
+            );
+            assert_eq!(out.status.code(), Some(0), "{output}");
+            let bytes = std::fs::read(dir.path().join(&target)).unwrap();
+            (String::from_utf8(out.stderr).unwrap(), bytes)
+        };
+        let (columns, rows) = (run(false), run(true));
+        assert_eq!(columns.0, rows.0, "{output}");
+        assert!(columns.1 == rows.1, "{output}: the output files differ");
+        // The twelve bad rows of `ROWS` (the short record is not in this table) in every block.
+        assert!(columns.0.contains("(7200 in all)"), "{}", columns.0);
+    }
+}

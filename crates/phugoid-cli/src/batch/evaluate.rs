@@ -193,11 +193,13 @@ pub fn evaluate<R: Rows>(
     header: &Header,
     methods: &[Method],
 ) -> Result<Evaluated<R>, UserError> {
-    let (columns, mut good, mut bad) = match header.derivative_table() {
-        Some(table) => from_columns(&rows, header, table),
-        None => from_models(&rows, header),
+    let (results, mut good, mut bad) = match header.derivative_table() {
+        Some(table) => over_parts(&rows, header, table, methods)?,
+        None => {
+            let (columns, good, bad) = from_models(&rows, header);
+            (methods_over(&columns, methods)?, good, bad)
+        }
     };
-    let results = methods_over(&columns, methods)?;
     // A finite row whose exact eigen-solver did not converge is a bad row too.
     let exact = results
         .iter()
@@ -239,24 +241,42 @@ fn from_models<R: Rows>(rows: &R, header: &Header) -> (ModelColumns, Vec<bool>, 
     (columns, good, bad)
 }
 
-/// The chunk's columns, which rows are good and the bad ones, column by column: the case columns'
-/// values through the core's [`DerivativeTable`], the rows with a bad cell left out.
-fn from_columns<R: Rows>(
+/// Every method's results over a chunk's rows, which rows are good and the bad ones, column by column:
+/// the case columns' values through the core's [`DerivativeTable`], the rows with a bad cell left out.
+///
+/// The rows are read and evaluated in parts, in parallel: the core's [`DerivativeTable::read`] takes one
+/// row after another, so a chunk read as one part would leave the other threads idle meanwhile. A part
+/// is the core batch's own chunk ([`BatchOptions::chunk_size`]), so that every method is called on the
+/// same ranges of rows as over the whole chunk at once.
+fn over_parts<R: Rows>(
     rows: &R,
     header: &Header,
     table: &DerivativeTable,
-) -> (ModelColumns, Vec<bool>, Vec<BadRow>) {
+    methods: &[Method],
+) -> Result<(Vec<MethodColumns>, Vec<bool>, Vec<BadRow>), UserError> {
+    use rayon::prelude::*;
     let values = rows.case_values(header);
     let skip: Vec<bool> = values.errors.iter().map(Option::is_some).collect();
-    let cols: Vec<CaseColumn> = values
-        .columns
-        .iter()
-        .map(|c| CaseColumn {
-            values: &c.values,
-            given: c.given.as_deref(),
+    let n = skip.len();
+    let part_rows = BatchOptions::default().chunk_size.max(1);
+    let starts: Vec<usize> = (0..n).step_by(part_rows).collect();
+    let parts = starts
+        .par_iter()
+        .map(|&start| {
+            let end = (start + part_rows).min(n);
+            let cols: Vec<CaseColumn> = values
+                .columns
+                .iter()
+                .map(|c| CaseColumn {
+                    values: &c.values[start..end],
+                    given: c.given.as_deref().map(|g| &g[start..end]),
+                })
+                .collect();
+            let chunk = table.read(&cols, &skip[start..end]);
+            let results = methods_over(&chunk.columns, methods)?;
+            Ok((start, results, chunk.errors))
         })
-        .collect();
-    let chunk = table.read(&cols, &skip);
+        .collect::<Result<Vec<_>, UserError>>()?;
     let mut good: Vec<bool> = skip.iter().map(|s| !s).collect();
     let mut bad: Vec<BadRow> = values
         .errors
@@ -269,14 +289,30 @@ fn from_columns<R: Rows>(
             })
         })
         .collect();
-    for (i, e) in chunk.errors {
-        good[i] = false;
-        bad.push(BadRow {
-            line: rows.line(i),
-            message: header.with_column(e.to_string()),
-        });
+    let mut results: Vec<MethodColumns> = methods
+        .iter()
+        .map(|&method| MethodColumns {
+            method,
+            re: Vec::with_capacity(n),
+            im: Vec::with_capacity(n),
+            status: Vec::with_capacity(n),
+        })
+        .collect();
+    for (start, part, errors) in parts {
+        for (all, p) in results.iter_mut().zip(part) {
+            all.re.extend_from_slice(&p.re);
+            all.im.extend_from_slice(&p.im);
+            all.status.extend_from_slice(&p.status);
+        }
+        for (i, e) in errors {
+            good[start + i] = false;
+            bad.push(BadRow {
+                line: rows.line(start + i),
+                message: header.with_column(e.to_string()),
+            });
+        }
     }
-    (chunk.columns, good, bad)
+    Ok((results, good, bad))
 }
 
 /// Evaluate `methods` on a chunk's `columns` (rows without a model hold NaN, which the core marks invalid;
