@@ -131,7 +131,7 @@ impl Rows for CsvRows {
     }
 
     /// The cells parsed column by column; a record of the wrong length is bad for its length alone.
-    fn case_values(&self, header: &Header) -> CaseValues {
+    fn case_values(&self, header: &Header) -> CaseValues<'_> {
         let errors = self
             .records
             .iter()

@@ -10,6 +10,7 @@ use phugoid_core::batch::{self, BatchOptions, ModeOutput, ModelColumns};
 use phugoid_core::case_file::{CaseColumn, DerivativeTable};
 use phugoid_core::Status;
 use phugoid_core::{Method, Model};
+use std::borrow::Cow;
 
 /// A chunk of input rows as a source read them: what the sink carries through, each row's line in the
 /// file, and each row's model.
@@ -23,19 +24,19 @@ pub trait Rows: Send + Sync {
     /// The values of the case columns ([`Header::case_columns`]), column by column, with each row's first
     /// error of its own (a cell that is not a number, a record of the wrong length) as [`Rows::models`]
     /// would give it.
-    fn case_values(&self, header: &Header) -> CaseValues;
+    fn case_values(&self, header: &Header) -> CaseValues<'_>;
 }
 
-/// One case column of a chunk as numbers.
+/// One case column of a chunk as numbers: made from its cells, or the chunk's own numbers borrowed.
 #[derive(Default)]
-pub struct ValueColumn {
+pub struct ValueColumn<'a> {
     /// The values (any value where not given).
-    pub values: Vec<f64>,
+    pub values: Cow<'a, [f64]>,
     /// Whether each row gives a value; `None`: every row does.
-    pub given: Option<Vec<bool>>,
+    pub given: Option<Cow<'a, [bool]>>,
 }
 
-impl ValueColumn {
+impl ValueColumn<'_> {
     /// A column of cells, each a value, not given, or the message of a bad cell (then not given); the bad
     /// cells as `(row, message)`.
     pub fn collect(
@@ -52,30 +53,31 @@ impl ValueColumn {
             values.push(v.unwrap_or(0.0));
             given.push(v.is_some());
         }
-        let given = given.contains(&false).then_some(given);
+        let given = given.contains(&false).then_some(Cow::Owned(given));
+        let values = Cow::Owned(values);
         (Self { values, given }, bad)
     }
 }
 
 /// The case columns of a chunk, and the rows whose cells already make them bad.
-pub struct CaseValues {
+pub struct CaseValues<'a> {
     /// In the order of [`Header::case_columns`].
-    pub columns: Vec<ValueColumn>,
+    pub columns: Vec<ValueColumn<'a>>,
     /// Per row, the message of its first bad cell in column order (or of its length).
     pub errors: Vec<Option<String>>,
 }
 
-impl CaseValues {
+impl<'a> CaseValues<'a> {
     /// Columns built one by one (`column(j)` for the `j`-th case column: its values and the bad cells'
     /// `(row, message)` in row order), in parallel; a row of `errors` keeps its first message, in column
     /// order after the ones already there.
     pub fn by_column(
         cases: usize,
         mut errors: Vec<Option<String>>,
-        column: impl Fn(usize) -> (ValueColumn, Vec<(usize, String)>) + Sync + Send,
+        column: impl Fn(usize) -> (ValueColumn<'a>, Vec<(usize, String)>) + Sync + Send,
     ) -> Self {
         use rayon::prelude::*;
-        let built: Vec<(ValueColumn, Vec<(usize, String)>)> =
+        let built: Vec<(ValueColumn<'a>, Vec<(usize, String)>)> =
             (0..cases).into_par_iter().map(column).collect();
         let mut columns = Vec::with_capacity(cases);
         for (c, bad) in built {
@@ -100,6 +102,18 @@ pub struct MethodColumns {
     pub re: Vec<f64>,
     pub im: Vec<f64>,
     pub status: Vec<u8>,
+}
+
+impl MethodColumns {
+    /// Room for `n` rows' results of `method` (zero until written).
+    fn new(method: Method, n: usize) -> Self {
+        Self {
+            method,
+            re: vec![0.0; n],
+            im: vec![0.0; n],
+            status: vec![0; n],
+        }
+    }
 }
 
 /// A chunk evaluated: its rows, which of them are good, every method's results, the bad rows by line.
@@ -260,9 +274,29 @@ fn over_parts<R: Rows>(
     let n = skip.len();
     let part_rows = BatchOptions::default().chunk_size.max(1);
     let starts: Vec<usize> = (0..n).step_by(part_rows).collect();
+    let mut results: Vec<MethodColumns> =
+        methods.iter().map(|&m| MethodColumns::new(m, n)).collect();
+    // Each part's rows of every method's output, written in place by that part.
+    let mut outputs: Vec<Vec<ModeOutput>> = starts.iter().map(|_| Vec::new()).collect();
+    for mc in &mut results {
+        let parts = mc
+            .re
+            .chunks_mut(part_rows)
+            .zip(mc.im.chunks_mut(part_rows))
+            .zip(mc.status.chunks_mut(part_rows));
+        for (target, ((re, im), status)) in outputs.iter_mut().zip(parts) {
+            target.push(ModeOutput {
+                re,
+                im,
+                status,
+                vector: None,
+            });
+        }
+    }
     let parts = starts
         .par_iter()
-        .map(|&start| {
+        .zip(outputs)
+        .map(|(&start, targets)| {
             let end = (start + part_rows).min(n);
             let cols: Vec<CaseColumn> = values
                 .columns
@@ -273,8 +307,8 @@ fn over_parts<R: Rows>(
                 })
                 .collect();
             let chunk = table.read(&cols, &skip[start..end]);
-            let results = methods_over(&chunk.columns, methods)?;
-            Ok((start, results, chunk.errors))
+            methods_into(&chunk.columns, methods, targets)?;
+            Ok((start, chunk.errors))
         })
         .collect::<Result<Vec<_>, UserError>>()?;
     let mut good: Vec<bool> = skip.iter().map(|s| !s).collect();
@@ -289,21 +323,7 @@ fn over_parts<R: Rows>(
             })
         })
         .collect();
-    let mut results: Vec<MethodColumns> = methods
-        .iter()
-        .map(|&method| MethodColumns {
-            method,
-            re: Vec::with_capacity(n),
-            im: Vec::with_capacity(n),
-            status: Vec::with_capacity(n),
-        })
-        .collect();
-    for (start, part, errors) in parts {
-        for (all, p) in results.iter_mut().zip(part) {
-            all.re.extend_from_slice(&p.re);
-            all.im.extend_from_slice(&p.im);
-            all.status.extend_from_slice(&p.status);
-        }
+    for (start, errors) in parts {
         for (i, e) in errors {
             good[start + i] = false;
             bad.push(BadRow {
@@ -322,26 +342,32 @@ fn methods_over(
     methods: &[Method],
 ) -> Result<Vec<MethodColumns>, UserError> {
     let n = columns.len();
-    let derivatives = columns.columns()?;
-    let options = BatchOptions::default();
-    let mut out = Vec::with_capacity(methods.len());
-    for &method in methods {
-        let mut mc = MethodColumns {
-            method,
-            re: vec![0.0; n],
-            im: vec![0.0; n],
-            status: vec![0; n],
-        };
-        let target = ModeOutput {
+    let mut out: Vec<MethodColumns> = methods.iter().map(|&m| MethodColumns::new(m, n)).collect();
+    let targets = out
+        .iter_mut()
+        .map(|mc| ModeOutput {
             re: &mut mc.re,
             im: &mut mc.im,
             status: &mut mc.status,
             vector: None,
-        };
+        })
+        .collect();
+    methods_into(columns, methods, targets)?;
+    Ok(out)
+}
+
+/// Evaluate `methods` on a chunk's `columns` into `targets`, one per method, of the columns' length.
+fn methods_into(
+    columns: &ModelColumns,
+    methods: &[Method],
+    targets: Vec<ModeOutput>,
+) -> Result<(), UserError> {
+    let derivatives = columns.columns()?;
+    let options = BatchOptions::default();
+    for (&method, target) in methods.iter().zip(targets) {
         // Only the methods that use C_D/C_L get it: the core treats a NaN there as invalid input.
         let cdcl = columns.cd_over_cl().filter(|_| method.needs_drag_to_lift());
         batch::approx_phugoid(method, &derivatives, cdcl, target, &options)?;
-        out.push(mc);
     }
-    Ok(out)
+    Ok(())
 }

@@ -14,6 +14,7 @@ use crate::parquet::{
 use crate::UserError;
 use phugoid_core::{Method, Model, Status};
 use rayon::prelude::*;
+use std::borrow::Cow;
 use std::path::Path;
 
 /// A Parquet table read chunk by chunk.
@@ -114,15 +115,15 @@ impl Rows for ParquetRows {
 
     /// Number columns as they are (no text, no cell by cell reading); other columns cell by cell as
     /// [`Rows::models`] reads them.
-    fn case_values(&self, header: &Header) -> CaseValues {
+    fn case_values(&self, header: &Header) -> CaseValues<'_> {
         let cases = header.case_columns();
         CaseValues::by_column(cases.len(), vec![None; self.len()], |j| {
             let c = cases[j];
             match &self.columns[c] {
                 Values::Real(v) => (
                     ValueColumn {
-                        values: v.values.clone(),
-                        given: v.given.clone(),
+                        values: Cow::Borrowed(&v.values),
+                        given: v.given.as_deref().map(Cow::Borrowed),
                     },
                     Vec::new(),
                 ),
