@@ -224,12 +224,12 @@ impl Append<Vec<Vec<u8>>> for CsvOut<'_> {
 impl Sink<CsvRows> for CsvSink {
     type Encoded = Vec<Vec<u8>>;
 
-    fn encode(&self, chunk: &Evaluated<CsvRows>) -> Result<Vec<Vec<u8>>, UserError> {
+    fn encode(&self, chunk: Evaluated<CsvRows>) -> Result<Vec<Vec<u8>>, UserError> {
         let records = &chunk.rows.records;
         let inputs = self.inputs;
         // A record of another length (a bad row kept by --skip-bad) is written with the header's columns,
         // as the Parquet sink does: empty cells past its end, its extra fields left out.
-        self.format_evaluated(chunk, |out, i| {
+        self.format_evaluated(&chunk, |out, i| {
             for j in 0..inputs {
                 out.write_field(records[i].get(j).unwrap_or(""))?;
             }
@@ -241,9 +241,9 @@ impl Sink<CsvRows> for CsvSink {
 impl Sink<ParquetRows> for CsvSink {
     type Encoded = Vec<Vec<u8>>;
 
-    fn encode(&self, chunk: &Evaluated<ParquetRows>) -> Result<Vec<Vec<u8>>, UserError> {
+    fn encode(&self, chunk: Evaluated<ParquetRows>) -> Result<Vec<Vec<u8>>, UserError> {
         let columns = &chunk.rows.columns;
-        self.format_evaluated(chunk, |out, i| {
+        self.format_evaluated(&chunk, |out, i| {
             for c in columns {
                 out.write_field(c.text(i).as_bytes())?;
             }

@@ -137,8 +137,8 @@ pub trait Source: Send {
 pub trait Sink<R>: Sync {
     /// A chunk as the output holds it.
     type Encoded: Send;
-    /// Encode a chunk's rows and results.
-    fn encode(&self, chunk: &Evaluated<R>) -> Result<Self::Encoded, UserError>;
+    /// Encode a chunk's rows and results (the chunk is the encoding's: its cells may be moved into it).
+    fn encode(&self, chunk: Evaluated<R>) -> Result<Self::Encoded, UserError>;
 }
 
 /// The output, which takes the encoded chunks in order (on a thread of its own).
@@ -381,7 +381,7 @@ fn stream<S: Source, K: Sink<S::Rows>, A: Append<K::Encoded>>(
             loop {
                 let next = rx.recv().unwrap_or(Ok(None))?;
                 let (encoded, evaluated) = rayon::join(
-                    || pending.take().map(|c| sink.encode(&c)).transpose(),
+                    || pending.take().map(|c| sink.encode(c)).transpose(),
                     || {
                         next.map(|(r, at)| {
                             evaluate::evaluate(r, plan.header, plan.methods).map(|c| (c, at))

@@ -12,6 +12,7 @@ use crate::parquet::{
     Values,
 };
 use crate::UserError;
+use parquet::data_type::ByteArray;
 use phugoid_core::{Method, Model, Status};
 use rayon::prelude::*;
 use std::borrow::Cow;
@@ -241,29 +242,30 @@ impl Append<Option<EncodedGroup>> for TableWriter {
 impl Sink<CsvRows> for ParquetSink {
     type Encoded = Option<EncodedGroup>;
 
-    fn encode(&self, chunk: &Evaluated<CsvRows>) -> Result<Option<EncodedGroup>, UserError> {
+    fn encode(&self, chunk: Evaluated<CsvRows>) -> Result<Option<EncodedGroup>, UserError> {
         let records = &chunk.rows.records;
         // A short record (a bad row kept by --skip-bad) has empty cells past its end.
         let text: Vec<Vec<&str>> = (0..self.inputs)
             .map(|j| records.iter().map(|r| r.get(j).unwrap_or("")).collect())
             .collect();
         let input = text.iter().map(|c| Cells::Text(c)).collect();
-        self.encode_evaluated(chunk, input)
+        self.encode_evaluated(&chunk, input)
     }
 }
 
 /// An input column of a Parquet table as the writer takes it.
-enum Input<'a> {
+enum Input {
     /// Reals with their nulls (a NaN cell stays NaN).
-    Real(&'a Reals),
+    Real(Reals),
     /// Flags (1, 0, NaN for null).
     Flag(Vec<f64>),
-    Integer(&'a [Option<i64>]),
-    Text(&'a [Option<Utf8>]),
+    Integer(Vec<Option<i64>>),
+    /// The cells that are not null, moved out of the chunk, and each row's definition level.
+    Text(Vec<ByteArray>, Vec<i16>),
 }
 
-impl<'a> Input<'a> {
-    fn of(values: &'a Values) -> Self {
+impl Input {
+    fn of(values: Values) -> Self {
         match values {
             Values::Real(v) => Input::Real(v),
             Values::Flag(v) => Input::Flag(
@@ -272,7 +274,15 @@ impl<'a> Input<'a> {
                     .collect(),
             ),
             Values::Integer(v) => Input::Integer(v),
-            Values::Text(v) => Input::Text(v),
+            Values::Text(v) => {
+                let mut levels = Vec::with_capacity(v.len());
+                let mut cells = Vec::with_capacity(v.len());
+                for cell in v {
+                    levels.push(i16::from(cell.is_some()));
+                    cells.extend(cell.map(Utf8::into_bytes));
+                }
+                Input::Text(cells, levels)
+            }
         }
     }
 
@@ -281,7 +291,7 @@ impl<'a> Input<'a> {
             Input::Real(v) => Cells::Reals(v),
             Input::Flag(v) => Cells::Flag(v),
             Input::Integer(v) => Cells::Integer(v),
-            Input::Text(v) => Cells::Utf8(v),
+            Input::Text(v, levels) => Cells::Utf8(v, levels),
         }
     }
 }
@@ -289,9 +299,12 @@ impl<'a> Input<'a> {
 impl Sink<ParquetRows> for ParquetSink {
     type Encoded = Option<EncodedGroup>;
 
-    fn encode(&self, chunk: &Evaluated<ParquetRows>) -> Result<Option<EncodedGroup>, UserError> {
-        let inputs: Vec<Input> = chunk.rows.columns.iter().map(Input::of).collect();
+    /// The chunk's input columns are moved into the writer's cells (a text cell without a new
+    /// reference to its shared buffer).
+    fn encode(&self, mut chunk: Evaluated<ParquetRows>) -> Result<Option<EncodedGroup>, UserError> {
+        let columns = std::mem::take(&mut chunk.rows.columns);
+        let inputs: Vec<Input> = columns.into_par_iter().map(Input::of).collect();
         let cells = inputs.iter().map(Input::cells).collect();
-        self.encode_evaluated(chunk, cells)
+        self.encode_evaluated(&chunk, cells)
     }
 }

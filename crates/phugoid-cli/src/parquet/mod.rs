@@ -37,6 +37,7 @@ pub mod write;
 pub use read::{Chunks, Reals, TableReader, Utf8, Values};
 pub use write::{EncodedGroup, GroupEncoder, TableWriter};
 
+use parquet::data_type::ByteArray;
 use phugoid_core::sweep::ColumnKind;
 use phugoid_core::Status;
 
@@ -118,8 +119,9 @@ pub enum Cells<'a> {
     Status(&'a [Status]),
     /// Text; an empty cell is null.
     Text(&'a [&'a str]),
-    /// Text as read from a Parquet table; a null or empty cell is null.
-    Utf8(&'a [Option<Utf8>]),
+    /// Text as read from a Parquet table: its cells that are not null (checked UTF-8) with each row's
+    /// definition level (`1` a cell, `0` null); an empty cell is null too.
+    Utf8(&'a [ByteArray], &'a [i16]),
 }
 
 impl<'a> Cells<'a> {
@@ -141,7 +143,7 @@ impl<'a> Cells<'a> {
             Cells::Integer(v) => v.len(),
             Cells::Status(v) => v.len(),
             Cells::Text(v) => v.len(),
-            Cells::Utf8(v) => v.len(),
+            Cells::Utf8(_, levels) => levels.len(),
         }
     }
 
@@ -159,7 +161,7 @@ impl<'a> Cells<'a> {
             Cells::Flag(_) | Cells::FlagLevels(..) => Kind::Flag,
             Cells::Integer(_) => Kind::Integer,
             Cells::Status(_) => Kind::Status,
-            Cells::Text(_) | Cells::Utf8(_) => Kind::Text,
+            Cells::Text(_) | Cells::Utf8(..) => Kind::Text,
         }
     }
 }

@@ -104,6 +104,11 @@ impl Utf8 {
     pub fn bytes(&self) -> &ByteArray {
         &self.0
     }
+
+    /// The bytes, as the column writer takes them, moved out (no new reference to the shared buffer).
+    pub fn into_bytes(self) -> ByteArray {
+        self.0
+    }
 }
 
 impl From<&str> for Utf8 {

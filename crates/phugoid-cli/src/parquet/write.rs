@@ -277,12 +277,7 @@ fn repeats(cells: &Cells) -> Option<bool> {
             .take(SAMPLE)
             .map(|s| s.as_bytes())
             .collect(),
-        Cells::Utf8(v) => v
-            .iter()
-            .flatten()
-            .take(SAMPLE)
-            .map(|s| s.bytes().data())
-            .collect(),
+        Cells::Utf8(v, _) => v.iter().take(SAMPLE).map(|s| s.data()).collect(),
         _ => return None,
     };
     let distinct = sample
@@ -398,13 +393,24 @@ fn encode(
                 }
                 w.write_batch(&values, Some(&def), None)?;
             }
-            (Cells::Utf8(v), ColumnWriter::ByteArrayColumnWriter(w)) => {
+            (Cells::Utf8(v, levels), ColumnWriter::ByteArrayColumnWriter(w))
+                if v.iter().all(|s| !s.data().is_empty()) =>
+            {
+                // No empty cell: the cells and levels as they are, without a copy.
+                w.write_batch(v, Some(levels), None)?;
+            }
+            (Cells::Utf8(v, levels), ColumnWriter::ByteArrayColumnWriter(w)) => {
+                // An empty cell is null.
                 let mut values = Vec::with_capacity(v.len());
-                for s in *v {
-                    let cell = s.as_ref().filter(|s| !s.as_str().is_empty());
+                let mut cells = v.iter();
+                for &level in *levels {
+                    let cell = (level > 0)
+                        .then(|| cells.next())
+                        .flatten()
+                        .filter(|s| !s.data().is_empty());
                     def.push(i16::from(cell.is_some()));
                     if let Some(s) = cell {
-                        values.push(s.bytes().clone());
+                        values.push(s.clone());
                     }
                 }
                 w.write_batch(&values, Some(&def), None)?;
@@ -435,7 +441,7 @@ fn encoded_size(cells: &Cells) -> usize {
         Cells::Flag(_) | Cells::FlagLevels(..) => n.div_ceil(8),
         Cells::Status(_) => n,
         Cells::Text(v) => v.iter().map(|s| s.len() + 4).sum(),
-        Cells::Utf8(v) => v.iter().flatten().map(|s| s.bytes().len() + 4).sum(),
+        Cells::Utf8(v, _) => v.iter().map(|s| s.len() + 4).sum(),
     }
 }
 
