@@ -255,6 +255,9 @@ fn from_models<R: Rows>(rows: &R, header: &Header) -> (ModelColumns, Vec<bool>, 
     (columns, good, bad)
 }
 
+/// Every method's results over a chunk's rows, which rows are good, and the bad rows.
+type ChunkResults = (Vec<MethodColumns>, Vec<bool>, Vec<BadRow>);
+
 /// Every method's results over a chunk's rows, which rows are good and the bad ones, column by column:
 /// the case columns' values through the core's [`DerivativeTable`], the rows with a bad cell left out.
 ///
@@ -267,7 +270,7 @@ fn over_parts<R: Rows>(
     header: &Header,
     table: &DerivativeTable,
     methods: &[Method],
-) -> Result<(Vec<MethodColumns>, Vec<bool>, Vec<BadRow>), UserError> {
+) -> Result<ChunkResults, UserError> {
     use rayon::prelude::*;
     let values = rows.case_values(header);
     let skip: Vec<bool> = values.errors.iter().map(Option::is_some).collect();

@@ -451,13 +451,16 @@ fn read_values(
     })
 }
 
+/// A column's values, one per row, and which rows are given (`None`: every row).
+type Dense<T> = (Vec<T>, Option<Vec<bool>>);
+
 /// The next `rows` rows of one column: every row's value (the default where null) and, where some row
 /// is null, which rows are given.
 fn read_dense<T: DataType>(
     reader: &mut parquet::column::reader::ColumnReaderImpl<T>,
     rows: usize,
     optional: bool,
-) -> parquet::errors::Result<(Vec<T::T>, Option<Vec<bool>>)>
+) -> parquet::errors::Result<Dense<T::T>>
 where
     T::T: Default,
 {
