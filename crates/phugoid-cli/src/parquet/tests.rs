@@ -377,3 +377,31 @@ fn reals_keep_their_nulls_and_bits_across_the_readers_batches() {
         std::fs::read(&second).unwrap()
     );
 }
+
+/// Text cells as read from a Parquet table (the cells that are not null, with each row's level): an
+/// empty cell is written as null, as an empty CSV cell is; without an empty cell the cells and levels are
+/// written as they are. Either way they read back as given, empty cells null.
+#[test]
+fn utf8_cells_write_an_empty_cell_as_null() {
+    use parquet::data_type::ByteArray;
+    let dir = tempfile::tempdir().unwrap();
+    let fields = vec![Field::new("note", Kind::Text, "", "")];
+    for rows in [
+        vec![Some("a"), None, Some(""), Some("b"), Some("")],
+        vec![Some("a"), None, Some("c"), Some("b"), None],
+    ] {
+        let cells: Vec<ByteArray> = rows.iter().flatten().map(|&s| ByteArray::from(s)).collect();
+        let levels: Vec<i16> = rows.iter().map(|r| i16::from(r.is_some())).collect();
+        let utf8 = dir.path().join("u.parquet");
+        let mut w = TableWriter::create(&utf8, &fields, &[]).unwrap();
+        w.write(&[Cells::Utf8(&cells, &levels)]).unwrap();
+        w.finish().unwrap();
+        let Values::Text(read) = &TableReader::open(&utf8).unwrap().row_group(0).unwrap()[0] else {
+            panic!("text expected")
+        };
+        let read: Vec<Option<&str>> = read.iter().map(|c| c.as_ref().map(Utf8::as_str)).collect();
+        let expected: Vec<Option<&str>> =
+            rows.iter().map(|r| r.filter(|s| !s.is_empty())).collect();
+        assert_eq!(read, expected);
+    }
+}
