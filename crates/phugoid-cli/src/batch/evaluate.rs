@@ -10,6 +10,7 @@ use phugoid_core::batch::{self, BatchOptions, ModeOutput, ModelColumns};
 use phugoid_core::case_file::{CaseColumn, DerivativeTable};
 use phugoid_core::Status;
 use phugoid_core::{Method, Model};
+use std::borrow::Cow;
 
 /// A chunk of input rows as a source read them: what the sink carries through, each row's line in the
 /// file, and each row's model.
@@ -23,19 +24,19 @@ pub trait Rows: Send + Sync {
     /// The values of the case columns ([`Header::case_columns`]), column by column, with each row's first
     /// error of its own (a cell that is not a number, a record of the wrong length) as [`Rows::models`]
     /// would give it.
-    fn case_values(&self, header: &Header) -> CaseValues;
+    fn case_values(&self, header: &Header) -> CaseValues<'_>;
 }
 
-/// One case column of a chunk as numbers.
+/// One case column of a chunk as numbers: made from its cells, or the chunk's own numbers borrowed.
 #[derive(Default)]
-pub struct ValueColumn {
+pub struct ValueColumn<'a> {
     /// The values (any value where not given).
-    pub values: Vec<f64>,
+    pub values: Cow<'a, [f64]>,
     /// Whether each row gives a value; `None`: every row does.
-    pub given: Option<Vec<bool>>,
+    pub given: Option<Cow<'a, [bool]>>,
 }
 
-impl ValueColumn {
+impl ValueColumn<'_> {
     /// A column of cells, each a value, not given, or the message of a bad cell (then not given); the bad
     /// cells as `(row, message)`.
     pub fn collect(
@@ -52,39 +53,31 @@ impl ValueColumn {
             values.push(v.unwrap_or(0.0));
             given.push(v.is_some());
         }
-        let given = given.contains(&false).then_some(given);
+        let given = given.contains(&false).then_some(Cow::Owned(given));
+        let values = Cow::Owned(values);
         (Self { values, given }, bad)
-    }
-
-    /// A column of numbers with their nulls.
-    pub fn of_numbers(cells: &[Option<f64>]) -> Self {
-        let values = cells.iter().map(|x| x.unwrap_or(0.0)).collect();
-        let given = cells
-            .contains(&None)
-            .then(|| cells.iter().map(Option::is_some).collect());
-        Self { values, given }
     }
 }
 
 /// The case columns of a chunk, and the rows whose cells already make them bad.
-pub struct CaseValues {
+pub struct CaseValues<'a> {
     /// In the order of [`Header::case_columns`].
-    pub columns: Vec<ValueColumn>,
+    pub columns: Vec<ValueColumn<'a>>,
     /// Per row, the message of its first bad cell in column order (or of its length).
     pub errors: Vec<Option<String>>,
 }
 
-impl CaseValues {
+impl<'a> CaseValues<'a> {
     /// Columns built one by one (`column(j)` for the `j`-th case column: its values and the bad cells'
     /// `(row, message)` in row order), in parallel; a row of `errors` keeps its first message, in column
     /// order after the ones already there.
     pub fn by_column(
         cases: usize,
         mut errors: Vec<Option<String>>,
-        column: impl Fn(usize) -> (ValueColumn, Vec<(usize, String)>) + Sync + Send,
+        column: impl Fn(usize) -> (ValueColumn<'a>, Vec<(usize, String)>) + Sync + Send,
     ) -> Self {
         use rayon::prelude::*;
-        let built: Vec<(ValueColumn, Vec<(usize, String)>)> =
+        let built: Vec<(ValueColumn<'a>, Vec<(usize, String)>)> =
             (0..cases).into_par_iter().map(column).collect();
         let mut columns = Vec::with_capacity(cases);
         for (c, bad) in built {
@@ -109,6 +102,18 @@ pub struct MethodColumns {
     pub re: Vec<f64>,
     pub im: Vec<f64>,
     pub status: Vec<u8>,
+}
+
+impl MethodColumns {
+    /// Room for `n` rows' results of `method` (zero until written).
+    fn new(method: Method, n: usize) -> Self {
+        Self {
+            method,
+            re: vec![0.0; n],
+            im: vec![0.0; n],
+            status: vec![0; n],
+        }
+    }
 }
 
 /// A chunk evaluated: its rows, which of them are good, every method's results, the bad rows by line.
@@ -202,11 +207,13 @@ pub fn evaluate<R: Rows>(
     header: &Header,
     methods: &[Method],
 ) -> Result<Evaluated<R>, UserError> {
-    let (columns, mut good, mut bad) = match header.derivative_table() {
-        Some(table) => from_columns(&rows, header, table),
-        None => from_models(&rows, header),
+    let (results, mut good, mut bad) = match header.derivative_table() {
+        Some(table) => over_parts(&rows, header, table, methods)?,
+        None => {
+            let (columns, good, bad) = from_models(&rows, header);
+            (methods_over(&columns, methods)?, good, bad)
+        }
     };
-    let results = methods_over(&columns, methods)?;
     // A finite row whose exact eigen-solver did not converge is a bad row too.
     let exact = results
         .iter()
@@ -248,24 +255,65 @@ fn from_models<R: Rows>(rows: &R, header: &Header) -> (ModelColumns, Vec<bool>, 
     (columns, good, bad)
 }
 
-/// The chunk's columns, which rows are good and the bad ones, column by column: the case columns'
-/// values through the core's [`DerivativeTable`], the rows with a bad cell left out.
-fn from_columns<R: Rows>(
+/// Every method's results over a chunk's rows, which rows are good, and the bad rows.
+type ChunkResults = (Vec<MethodColumns>, Vec<bool>, Vec<BadRow>);
+
+/// Every method's results over a chunk's rows, which rows are good and the bad ones, column by column:
+/// the case columns' values through the core's [`DerivativeTable`], the rows with a bad cell left out.
+///
+/// The rows are read and evaluated in parts, in parallel: the core's [`DerivativeTable::read`] takes one
+/// row after another, so a chunk read as one part would leave the other threads idle meanwhile. A part
+/// is the core batch's own chunk ([`BatchOptions::chunk_size`]), so that every method is called on the
+/// same ranges of rows as over the whole chunk at once.
+fn over_parts<R: Rows>(
     rows: &R,
     header: &Header,
     table: &DerivativeTable,
-) -> (ModelColumns, Vec<bool>, Vec<BadRow>) {
+    methods: &[Method],
+) -> Result<ChunkResults, UserError> {
+    use rayon::prelude::*;
     let values = rows.case_values(header);
     let skip: Vec<bool> = values.errors.iter().map(Option::is_some).collect();
-    let cols: Vec<CaseColumn> = values
-        .columns
-        .iter()
-        .map(|c| CaseColumn {
-            values: &c.values,
-            given: c.given.as_deref(),
+    let n = skip.len();
+    let part_rows = BatchOptions::default().chunk_size.max(1);
+    let starts: Vec<usize> = (0..n).step_by(part_rows).collect();
+    let mut results: Vec<MethodColumns> =
+        methods.iter().map(|&m| MethodColumns::new(m, n)).collect();
+    // Each part's rows of every method's output, written in place by that part.
+    let mut outputs: Vec<Vec<ModeOutput>> = starts.iter().map(|_| Vec::new()).collect();
+    for mc in &mut results {
+        let parts = mc
+            .re
+            .chunks_mut(part_rows)
+            .zip(mc.im.chunks_mut(part_rows))
+            .zip(mc.status.chunks_mut(part_rows));
+        for (target, ((re, im), status)) in outputs.iter_mut().zip(parts) {
+            target.push(ModeOutput {
+                re,
+                im,
+                status,
+                vector: None,
+            });
+        }
+    }
+    let parts = starts
+        .par_iter()
+        .zip(outputs)
+        .map(|(&start, targets)| {
+            let end = (start + part_rows).min(n);
+            let cols: Vec<CaseColumn> = values
+                .columns
+                .iter()
+                .map(|c| CaseColumn {
+                    values: &c.values[start..end],
+                    given: c.given.as_deref().map(|g| &g[start..end]),
+                })
+                .collect();
+            let chunk = table.read(&cols, &skip[start..end]);
+            methods_into(&chunk.columns, methods, targets)?;
+            Ok((start, chunk.errors))
         })
-        .collect();
-    let chunk = table.read(&cols, &skip);
+        .collect::<Result<Vec<_>, UserError>>()?;
     let mut good: Vec<bool> = skip.iter().map(|s| !s).collect();
     let mut bad: Vec<BadRow> = values
         .errors
@@ -278,14 +326,16 @@ fn from_columns<R: Rows>(
             })
         })
         .collect();
-    for (i, e) in chunk.errors {
-        good[i] = false;
-        bad.push(BadRow {
-            line: rows.line(i),
-            message: header.with_column(e.to_string()),
-        });
+    for (start, errors) in parts {
+        for (i, e) in errors {
+            good[start + i] = false;
+            bad.push(BadRow {
+                line: rows.line(start + i),
+                message: header.with_column(e.to_string()),
+            });
+        }
     }
-    (chunk.columns, good, bad)
+    Ok((results, good, bad))
 }
 
 /// Evaluate `methods` on a chunk's `columns` (rows without a model hold NaN, which the core marks invalid;
@@ -295,26 +345,32 @@ fn methods_over(
     methods: &[Method],
 ) -> Result<Vec<MethodColumns>, UserError> {
     let n = columns.len();
-    let derivatives = columns.columns()?;
-    let options = BatchOptions::default();
-    let mut out = Vec::with_capacity(methods.len());
-    for &method in methods {
-        let mut mc = MethodColumns {
-            method,
-            re: vec![0.0; n],
-            im: vec![0.0; n],
-            status: vec![0; n],
-        };
-        let target = ModeOutput {
+    let mut out: Vec<MethodColumns> = methods.iter().map(|&m| MethodColumns::new(m, n)).collect();
+    let targets = out
+        .iter_mut()
+        .map(|mc| ModeOutput {
             re: &mut mc.re,
             im: &mut mc.im,
             status: &mut mc.status,
             vector: None,
-        };
+        })
+        .collect();
+    methods_into(columns, methods, targets)?;
+    Ok(out)
+}
+
+/// Evaluate `methods` on a chunk's `columns` into `targets`, one per method, of the columns' length.
+fn methods_into(
+    columns: &ModelColumns,
+    methods: &[Method],
+    targets: Vec<ModeOutput>,
+) -> Result<(), UserError> {
+    let derivatives = columns.columns()?;
+    let options = BatchOptions::default();
+    for (&method, target) in methods.iter().zip(targets) {
         // Only the methods that use C_D/C_L get it: the core treats a NaN there as invalid input.
         let cdcl = columns.cd_over_cl().filter(|_| method.needs_drag_to_lift());
         batch::approx_phugoid(method, &derivatives, cdcl, target, &options)?;
-        out.push(mc);
     }
-    Ok(out)
+    Ok(())
 }

@@ -1,16 +1,21 @@
 //! The Parquet side of `phugoid batch`: a source reading a Parquet table chunk by chunk ([`Chunks`]:
-//! numbers as numbers, string columns as text, nulls as empty cells) and a sink writing each chunk as a
-//! row group of a Parquet table (the input columns in their types, CSV input columns as text, then the
+//! numbers as numbers, string columns as text, nulls as empty cells) and a sink encoding each chunk as a
+//! row group of a Parquet table (appended by the table's writer) (the input columns in their types, CSV input columns as text, then the
 //! results as float64 and booleans).
 
 use super::csv_io::CsvRows;
 use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
 use super::header::Header;
-use super::{Sink, Source};
-use crate::parquet::{Cells, Chunks, Field, Kind, TableReader, TableWriter, Utf8, Values};
+use super::{Append, Sink, Source};
+use crate::parquet::{
+    Cells, Chunks, EncodedGroup, Field, GroupEncoder, Kind, Reals, TableReader, TableWriter, Utf8,
+    Values,
+};
 use crate::UserError;
+use parquet::data_type::ByteArray;
 use phugoid_core::{Method, Model, Status};
 use rayon::prelude::*;
+use std::borrow::Cow;
 use std::path::Path;
 
 /// A Parquet table read chunk by chunk.
@@ -111,12 +116,18 @@ impl Rows for ParquetRows {
 
     /// Number columns as they are (no text, no cell by cell reading); other columns cell by cell as
     /// [`Rows::models`] reads them.
-    fn case_values(&self, header: &Header) -> CaseValues {
+    fn case_values(&self, header: &Header) -> CaseValues<'_> {
         let cases = header.case_columns();
         CaseValues::by_column(cases.len(), vec![None; self.len()], |j| {
             let c = cases[j];
             match &self.columns[c] {
-                Values::Real(v) => (ValueColumn::of_numbers(v), Vec::new()),
+                Values::Real(v) => (
+                    ValueColumn {
+                        values: Cow::Borrowed(&v.values),
+                        given: v.given.as_deref().map(Cow::Borrowed),
+                    },
+                    Vec::new(),
+                ),
                 other => ValueColumn::collect((0..other.len()).map(|i| self.value(header, c, i))),
             }
         })
@@ -124,23 +135,25 @@ impl Rows for ParquetRows {
 }
 
 /// The output table as Parquet: the input columns, then `<method>_re`, `<method>_im` (float64) per method
-/// and the exact solution's two flags (booleans), one row group per chunk.
+/// and the exact solution's two flags (booleans), one row group per chunk, encoded here and appended to
+/// the file by its [`TableWriter`].
 pub struct ParquetSink {
-    writer: TableWriter,
+    encoder: GroupEncoder,
     /// The number of input columns.
     inputs: usize,
 }
 
 impl ParquetSink {
     /// Start the table at `path`: input columns `header.names` stored as `kinds` (text for a CSV input),
-    /// then the results of `methods`; the metadata names the input `file`.
+    /// then the results of `methods`; the metadata names the input `file`. The writer appends the
+    /// encoded chunks and finishes the file ([`TableWriter::finish`]).
     pub fn create(
         path: &Path,
         header: &Header,
         kinds: &[Kind],
         methods: &[Method],
         file: &str,
-    ) -> Result<Self, UserError> {
+    ) -> Result<(Self, TableWriter), UserError> {
         let mut fields: Vec<Field> = header
             .names
             .iter()
@@ -155,26 +168,23 @@ impl ParquetSink {
             format!("phugoid batch of {file}"),
             "eigenvalues per unit dimensionless time tau = 2 V0 t / cbar (Eq. 3)".to_string(),
         ];
-        Ok(Self {
-            writer: TableWriter::create(path, &fields, &header_lines)?,
+        let writer = TableWriter::create(path, &fields, &header_lines)?;
+        let sink = Self {
+            encoder: writer.encoder(),
             inputs: header.names.len(),
-        })
+        };
+        Ok((sink, writer))
     }
 
-    /// Write the footer and rename the table over its target.
-    pub fn finish(self) -> Result<(), UserError> {
-        self.writer.finish()
-    }
-
-    /// Write a chunk: `input` holds its input columns, then the results follow: each method's
+    /// Encode a chunk: `input` holds its input columns, then the results follow: each method's
     /// eigenvalue where [`Evaluated::eigenvalue`] reports one (null elsewhere), the flags where
     /// [`Evaluated::exact_flags`] does, built as the column writer takes them (the given values and
     /// each row's definition level), the columns in parallel.
-    fn write_evaluated<R: Sync>(
-        &mut self,
+    fn encode_evaluated<R: Sync>(
+        &self,
         chunk: &Evaluated<R>,
         input: Vec<Cells>,
-    ) -> Result<(), UserError> {
+    ) -> Result<Option<EncodedGroup>, UserError> {
         let n = chunk.good.len();
         let exact = chunk.exact()?;
         // Row by row as [`Evaluated::eigenvalue`] reports, over the columns' slices; a NaN is null as in
@@ -185,14 +195,16 @@ impl ParquetSink {
             let mc = &chunk.results[c / 2];
             let source = if c.is_multiple_of(2) { &mc.re } else { &mc.im };
             let mut levels = Vec::with_capacity(n);
-            let mut values = Vec::with_capacity(n);
+            // Every value stored, the next one over it unless given: no branch on a row's status.
+            let mut values = vec![0.0; n];
+            let mut given_count = 0;
             for ((&good, &status), &x) in chunk.good.iter().zip(&mc.status).zip(source) {
-                let given = good && status == oscillatory_code && !x.is_nan();
+                let given = good & (status == oscillatory_code) & !x.is_nan();
                 levels.push(i16::from(given));
-                if given {
-                    values.push(x);
-                }
+                values[given_count] = x;
+                given_count += usize::from(given);
             }
+            values.truncate(given_count);
             (values, levels)
         };
         let results: Vec<(Vec<f64>, Vec<i16>)> = (0..2 * chunk.results.len())
@@ -217,34 +229,43 @@ impl ParquetSink {
         );
         cells.push(Cells::FlagLevels(&oscillatory, &flag_levels));
         cells.push(Cells::FlagLevels(&divergent, &flag_levels));
-        self.writer.write(&cells)
+        self.encoder.encode(&cells)
+    }
+}
+
+impl Append<Option<EncodedGroup>> for TableWriter {
+    fn append(&mut self, group: Option<EncodedGroup>) -> Result<(), UserError> {
+        group.map_or(Ok(()), |g| TableWriter::append(self, g))
     }
 }
 
 impl Sink<CsvRows> for ParquetSink {
-    fn write_chunk(&mut self, chunk: &Evaluated<CsvRows>) -> Result<(), UserError> {
+    type Encoded = Option<EncodedGroup>;
+
+    fn encode(&self, chunk: Evaluated<CsvRows>) -> Result<Option<EncodedGroup>, UserError> {
         let records = &chunk.rows.records;
         // A short record (a bad row kept by --skip-bad) has empty cells past its end.
         let text: Vec<Vec<&str>> = (0..self.inputs)
             .map(|j| records.iter().map(|r| r.get(j).unwrap_or("")).collect())
             .collect();
         let input = text.iter().map(|c| Cells::Text(c)).collect();
-        self.write_evaluated(chunk, input)
+        self.encode_evaluated(&chunk, input)
     }
 }
 
 /// An input column of a Parquet table as the writer takes it.
-enum Input<'a> {
+enum Input {
     /// Reals with their nulls (a NaN cell stays NaN).
-    Real(&'a [Option<f64>]),
+    Real(Reals),
     /// Flags (1, 0, NaN for null).
     Flag(Vec<f64>),
-    Integer(&'a [Option<i64>]),
-    Text(&'a [Option<Utf8>]),
+    Integer(Vec<Option<i64>>),
+    /// The cells that are not null, moved out of the chunk, and each row's definition level.
+    Text(Vec<ByteArray>, Vec<i16>),
 }
 
-impl<'a> Input<'a> {
-    fn of(values: &'a Values) -> Self {
+impl Input {
+    fn of(values: Values) -> Self {
         match values {
             Values::Real(v) => Input::Real(v),
             Values::Flag(v) => Input::Flag(
@@ -253,24 +274,37 @@ impl<'a> Input<'a> {
                     .collect(),
             ),
             Values::Integer(v) => Input::Integer(v),
-            Values::Text(v) => Input::Text(v),
+            Values::Text(v) => {
+                let mut levels = Vec::with_capacity(v.len());
+                let mut cells = Vec::with_capacity(v.len());
+                for cell in v {
+                    levels.push(i16::from(cell.is_some()));
+                    cells.extend(cell.map(Utf8::into_bytes));
+                }
+                Input::Text(cells, levels)
+            }
         }
     }
 
     fn cells(&self) -> Cells<'_> {
         match self {
-            Input::Real(v) => Cells::Nullable(v),
+            Input::Real(v) => Cells::Reals(v),
             Input::Flag(v) => Cells::Flag(v),
             Input::Integer(v) => Cells::Integer(v),
-            Input::Text(v) => Cells::Utf8(v),
+            Input::Text(v, levels) => Cells::Utf8(v, levels),
         }
     }
 }
 
 impl Sink<ParquetRows> for ParquetSink {
-    fn write_chunk(&mut self, chunk: &Evaluated<ParquetRows>) -> Result<(), UserError> {
-        let inputs: Vec<Input> = chunk.rows.columns.iter().map(Input::of).collect();
+    type Encoded = Option<EncodedGroup>;
+
+    /// The chunk's input columns are moved into the writer's cells (a text cell without a new
+    /// reference to its shared buffer).
+    fn encode(&self, mut chunk: Evaluated<ParquetRows>) -> Result<Option<EncodedGroup>, UserError> {
+        let columns = std::mem::take(&mut chunk.rows.columns);
+        let inputs: Vec<Input> = columns.into_par_iter().map(Input::of).collect();
         let cells = inputs.iter().map(Input::cells).collect();
-        self.write_evaluated(chunk, cells)
+        self.encode_evaluated(&chunk, cells)
     }
 }

@@ -34,9 +34,10 @@ mod guard;
 pub mod read;
 pub mod write;
 
-pub use read::{Chunks, TableReader, Utf8, Values};
-pub use write::TableWriter;
+pub use read::{Chunks, Reals, TableReader, Utf8, Values};
+pub use write::{EncodedGroup, GroupEncoder, TableWriter};
 
+use parquet::data_type::ByteArray;
 use phugoid_core::sweep::ColumnKind;
 use phugoid_core::Status;
 
@@ -103,6 +104,8 @@ pub enum Cells<'a> {
     Real(&'a [f64]),
     /// Real values with their nulls (a carried-through input column): `None` is null, a NaN stays NaN.
     Nullable(&'a [Option<f64>]),
+    /// Real values as read from a Parquet table: null where not given, a NaN stays NaN.
+    Reals(&'a Reals),
     /// Flags as the core stores them: NaN null, `0.0` false, anything else true.
     Flag(&'a [f64]),
     /// Real values of the given cells only, with each row's definition level (`1` given, `0` null):
@@ -116,8 +119,9 @@ pub enum Cells<'a> {
     Status(&'a [Status]),
     /// Text; an empty cell is null.
     Text(&'a [&'a str]),
-    /// Text as read from a Parquet table; a null or empty cell is null.
-    Utf8(&'a [Option<Utf8>]),
+    /// Text as read from a Parquet table: its cells that are not null (checked UTF-8) with each row's
+    /// definition level (`1` a cell, `0` null); an empty cell is null too.
+    Utf8(&'a [ByteArray], &'a [i16]),
 }
 
 impl<'a> Cells<'a> {
@@ -135,10 +139,11 @@ impl<'a> Cells<'a> {
             Cells::Real(v) | Cells::Flag(v) => v.len(),
             Cells::RealLevels(_, levels) | Cells::FlagLevels(_, levels) => levels.len(),
             Cells::Nullable(v) => v.len(),
+            Cells::Reals(v) => v.len(),
             Cells::Integer(v) => v.len(),
             Cells::Status(v) => v.len(),
             Cells::Text(v) => v.len(),
-            Cells::Utf8(v) => v.len(),
+            Cells::Utf8(_, levels) => levels.len(),
         }
     }
 
@@ -150,11 +155,13 @@ impl<'a> Cells<'a> {
     /// The kind of column these cells fill.
     pub fn kind(&self) -> Kind {
         match self {
-            Cells::Real(_) | Cells::Nullable(_) | Cells::RealLevels(..) => Kind::Real,
+            Cells::Real(_) | Cells::Nullable(_) | Cells::Reals(_) | Cells::RealLevels(..) => {
+                Kind::Real
+            }
             Cells::Flag(_) | Cells::FlagLevels(..) => Kind::Flag,
             Cells::Integer(_) => Kind::Integer,
             Cells::Status(_) => Kind::Status,
-            Cells::Text(_) | Cells::Utf8(_) => Kind::Text,
+            Cells::Text(_) | Cells::Utf8(..) => Kind::Text,
         }
     }
 }

@@ -13,7 +13,7 @@ use parquet::data_type::ByteArray;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::{WriterProperties, WriterPropertiesPtr};
 use parquet::file::writer::{SerializedFileWriter, SerializedPageWriter, TrackedWrite};
-use parquet::schema::types::{ColumnDescPtr, ColumnPath, Type};
+use parquet::schema::types::{ColumnDescPtr, ColumnPath, SchemaDescPtr, SchemaDescriptor, Type};
 use phugoid_core::Status;
 use rayon::prelude::*;
 use std::fs::File;
@@ -30,6 +30,8 @@ pub struct TableWriter {
     kinds: Vec<Kind>,
     names: Vec<String>,
     writer: SerializedFileWriter<BufWriter<File>>,
+    /// The writer's schema, shared with the encoders.
+    schema: SchemaDescPtr,
     /// The file's properties with the text columns' dictionaries off: a text column chunk whose cells
     /// hardly repeat is written with these ([`repeats`]).
     plain_text: WriterPropertiesPtr,
@@ -123,9 +125,11 @@ impl TableWriter {
         let plain_text = Arc::new(builder(false)?.build());
         let pending = PendingFile::beside(target, ".parquet")?;
         let file = pending.file.as_file().try_clone().map_err(|e| fail(&e))?;
+        let schema = Arc::new(schema);
+        let descriptor = Arc::new(SchemaDescriptor::new(schema.clone()));
         let writer = SerializedFileWriter::new(
             BufWriter::with_capacity(BUFFER, file),
-            Arc::new(schema),
+            schema,
             Arc::new(props.build()),
         )
         .map_err(|e| fail(&e))?;
@@ -134,6 +138,7 @@ impl TableWriter {
             kinds: fields.iter().map(|f| f.kind).collect(),
             names: fields.iter().map(|f| f.name.clone()).collect(),
             writer,
+            schema: descriptor,
             plain_text,
             pending,
         })
@@ -142,55 +147,39 @@ impl TableWriter {
     /// Write one chunk as a row group: `columns` in the fields' order and kinds, all of one length.
     /// An empty chunk writes nothing.
     pub fn write(&mut self, columns: &[Cells]) -> Result<(), UserError> {
-        if columns.len() != self.kinds.len() {
-            return Err(UserError(format!(
-                "internal: {} columns given for the {} of {}",
-                columns.len(),
-                self.kinds.len(),
-                self.target.display()
-            )));
+        match self.encoder().encode(columns)? {
+            Some(group) => self.append(group),
+            None => Ok(()),
         }
-        let rows = columns.first().map_or(0, Cells::len);
-        for ((c, &kind), name) in columns.iter().zip(&self.kinds).zip(&self.names) {
-            if c.kind() != kind || c.len() != rows {
-                return Err(UserError(format!(
-                    "internal: column {name:?} of {}: {} {:?} cells given, expected {rows} {kind:?}",
-                    self.target.display(),
-                    c.len(),
-                    c.kind()
-                )));
-            }
+    }
+
+    /// What encodes this table's row groups ([`GroupEncoder::encode`]), apart from the file: a chunk
+    /// can be encoded while the one before it is appended ([`TableWriter::append`]) on another thread.
+    pub fn encoder(&self) -> GroupEncoder {
+        GroupEncoder {
+            target: self.target.clone(),
+            kinds: self.kinds.clone(),
+            names: self.names.clone(),
+            schema: self.schema.clone(),
+            props: self.writer.properties().clone(),
+            plain_text: self.plain_text.clone(),
         }
-        if rows == 0 {
-            return Ok(());
-        }
+    }
+
+    /// Append an encoded row group ([`GroupEncoder::encode`] of this table's encoder) to the file, after
+    /// the ones appended before it.
+    pub fn append(&mut self, group: EncodedGroup) -> Result<(), UserError> {
         let target = &self.target;
-        let schema = self.writer.schema_descr();
-        let props = self.writer.properties();
-        // Each column is encoded and compressed into memory on its own thread, then the chunks are
-        // appended in order: the file is the same whatever the thread count.
-        let encoded: Vec<parquet::errors::Result<(Bytes, ColumnCloseResult)>> = columns
-            .par_iter()
-            .enumerate()
-            .map(|(j, cells)| {
-                let props = match repeats(cells) {
-                    Some(false) => &self.plain_text,
-                    _ => props,
-                };
-                encode(cells, schema.column(j), props.clone())
-            })
-            .collect();
-        let mut group = self
+        let mut row_group = self
             .writer
             .next_row_group()
             .map_err(|e| fail_at(target, &e))?;
-        for chunk in encoded {
-            let (bytes, close) = chunk.map_err(|e| fail_at(target, &e))?;
-            group
+        for (bytes, close) in group.columns {
+            row_group
                 .append_column(&bytes, close)
                 .map_err(|e| fail_at(target, &e))?;
         }
-        group.close().map_err(|e| fail_at(target, &e))?;
+        row_group.close().map_err(|e| fail_at(target, &e))?;
         // What the file has so far goes to disk while the next chunks are evaluated.
         self.pending.sync_behind();
         Ok(())
@@ -213,6 +202,66 @@ impl TableWriter {
     }
 }
 
+/// A table's row-group encoding: its schema and properties, without the file.
+#[derive(Clone)]
+pub struct GroupEncoder {
+    target: PathBuf,
+    kinds: Vec<Kind>,
+    names: Vec<String>,
+    schema: SchemaDescPtr,
+    props: WriterPropertiesPtr,
+    plain_text: WriterPropertiesPtr,
+}
+
+/// A row group encoded and compressed in memory, column by column, ready for [`TableWriter::append`].
+pub struct EncodedGroup {
+    columns: Vec<(Bytes, ColumnCloseResult)>,
+}
+
+impl GroupEncoder {
+    /// Encode one chunk as a row group: `columns` in the fields' order and kinds, all of one length;
+    /// `None` for an empty chunk (nothing to write).
+    pub fn encode(&self, columns: &[Cells]) -> Result<Option<EncodedGroup>, UserError> {
+        if columns.len() != self.kinds.len() {
+            return Err(UserError(format!(
+                "internal: {} columns given for the {} of {}",
+                columns.len(),
+                self.kinds.len(),
+                self.target.display()
+            )));
+        }
+        let rows = columns.first().map_or(0, Cells::len);
+        for ((c, &kind), name) in columns.iter().zip(&self.kinds).zip(&self.names) {
+            if c.kind() != kind || c.len() != rows {
+                return Err(UserError(format!(
+                    "internal: column {name:?} of {}: {} {:?} cells given, expected {rows} {kind:?}",
+                    self.target.display(),
+                    c.len(),
+                    c.kind()
+                )));
+            }
+        }
+        if rows == 0 {
+            return Ok(None);
+        }
+        // Each column is encoded and compressed into memory on its own thread, then the chunks are
+        // appended in order: the file is the same whatever the thread count.
+        let columns = columns
+            .par_iter()
+            .enumerate()
+            .map(|(j, cells)| {
+                let props = match repeats(cells) {
+                    Some(false) => &self.plain_text,
+                    _ => &self.props,
+                };
+                encode(cells, self.schema.column(j), props.clone())
+            })
+            .collect::<parquet::errors::Result<Vec<_>>>()
+            .map_err(|e| fail_at(&self.target, &e))?;
+        Ok(Some(EncodedGroup { columns }))
+    }
+}
+
 /// Cells sampled by [`repeats`].
 const SAMPLE: usize = 1024;
 
@@ -228,12 +277,7 @@ fn repeats(cells: &Cells) -> Option<bool> {
             .take(SAMPLE)
             .map(|s| s.as_bytes())
             .collect(),
-        Cells::Utf8(v) => v
-            .iter()
-            .flatten()
-            .take(SAMPLE)
-            .map(|s| s.bytes().data())
-            .collect(),
+        Cells::Utf8(v, _) => v.iter().take(SAMPLE).map(|s| s.data()).collect(),
         _ => return None,
     };
     let distinct = sample
@@ -292,6 +336,23 @@ fn encode(
                 def.extend(v.iter().map(|x| i16::from(x.is_some())));
                 w.write_batch(&values, Some(&def), None)?;
             }
+            (Cells::Reals(r), ColumnWriter::DoubleColumnWriter(w)) => match &r.given {
+                // Every row given: the values as they are, without a copy.
+                None => {
+                    def.resize(r.len(), 1);
+                    w.write_batch(&r.values, Some(&def), None)?;
+                }
+                Some(given) => {
+                    let values: Vec<f64> = r
+                        .values
+                        .iter()
+                        .zip(given)
+                        .filter_map(|(&x, &g)| g.then_some(x))
+                        .collect();
+                    def.extend(given.iter().map(|&g| i16::from(g)));
+                    w.write_batch(&values, Some(&def), None)?;
+                }
+            },
             (Cells::Flag(v), ColumnWriter::BoolColumnWriter(w)) => {
                 let mut values = Vec::with_capacity(v.len());
                 for &x in *v {
@@ -332,13 +393,24 @@ fn encode(
                 }
                 w.write_batch(&values, Some(&def), None)?;
             }
-            (Cells::Utf8(v), ColumnWriter::ByteArrayColumnWriter(w)) => {
+            (Cells::Utf8(v, levels), ColumnWriter::ByteArrayColumnWriter(w))
+                if v.iter().all(|s| !s.data().is_empty()) =>
+            {
+                // No empty cell: the cells and levels as they are, without a copy.
+                w.write_batch(v, Some(levels), None)?;
+            }
+            (Cells::Utf8(v, levels), ColumnWriter::ByteArrayColumnWriter(w)) => {
+                // An empty cell is null.
                 let mut values = Vec::with_capacity(v.len());
-                for s in *v {
-                    let cell = s.as_ref().filter(|s| !s.as_str().is_empty());
+                let mut cells = v.iter();
+                for &level in *levels {
+                    let cell = (level > 0)
+                        .then(|| cells.next())
+                        .flatten()
+                        .filter(|s| !s.data().is_empty());
                     def.push(i16::from(cell.is_some()));
                     if let Some(s) = cell {
-                        values.push(s.bytes().clone());
+                        values.push(s.clone());
                     }
                 }
                 w.write_batch(&values, Some(&def), None)?;
@@ -361,11 +433,15 @@ fn encode(
 fn encoded_size(cells: &Cells) -> usize {
     let n = cells.len();
     match cells {
-        Cells::Real(_) | Cells::Nullable(_) | Cells::RealLevels(..) | Cells::Integer(_) => 8 * n,
+        Cells::Real(_)
+        | Cells::Nullable(_)
+        | Cells::Reals(_)
+        | Cells::RealLevels(..)
+        | Cells::Integer(_) => 8 * n,
         Cells::Flag(_) | Cells::FlagLevels(..) => n.div_ceil(8),
         Cells::Status(_) => n,
         Cells::Text(v) => v.iter().map(|s| s.len() + 4).sum(),
-        Cells::Utf8(v) => v.iter().flatten().map(|s| s.bytes().len() + 4).sum(),
+        Cells::Utf8(v, _) => v.iter().map(|s| s.len() + 4).sum(),
     }
 }
 
