@@ -498,26 +498,17 @@ fn read_column<T: DataType>(
     reader: &mut parquet::column::reader::ColumnReaderImpl<T>,
     rows: usize,
     optional: bool,
-) -> parquet::errors::Result<Vec<Option<T::T>>> {
-    let mut out = Vec::with_capacity(rows);
-    let mut def = Vec::with_capacity(BATCH);
-    let mut values = Vec::with_capacity(BATCH);
-    while out.len() < rows {
-        def.clear();
-        values.clear();
-        let want = BATCH.min(rows - out.len());
-        let (records, _, _) = reader.read_records(want, Some(&mut def), None, &mut values)?;
-        if records == 0 {
-            break;
-        }
-        if optional {
-            let mut next = values.drain(..);
-            for &d in &def[..records] {
-                out.push(if d > 0 { next.next() } else { None });
-            }
-        } else {
-            out.extend(values.drain(..records).map(Some));
-        }
-    }
-    Ok(out)
+) -> parquet::errors::Result<Vec<Option<T::T>>>
+where
+    T::T: Default,
+{
+    let (values, given) = read_dense(reader, rows, optional)?;
+    Ok(match given {
+        None => values.into_iter().map(Some).collect(),
+        Some(given) => values
+            .into_iter()
+            .zip(given)
+            .map(|(v, g)| g.then_some(v))
+            .collect(),
+    })
 }
