@@ -167,12 +167,19 @@ apply or the mode is not oscillatory",
     out
 }
 
+/// Whether a row's eigenvalue is reported: a good row whose pair is oscillatory (no branch: the Parquet
+/// sink tests every row of a column with it).
+#[inline]
+pub fn reports_eigenvalue(good: bool, status: u8) -> bool {
+    good & (status == Status::Oscillatory.code())
+}
+
 impl<R> Evaluated<R> {
     /// Method `k`'s eigenvalue `(re, im)` at row `i`, where it is reported: a good row whose pair is
     /// oscillatory.
     pub fn eigenvalue(&self, k: usize, i: usize) -> Option<(f64, f64)> {
         let mc = &self.results[k];
-        (self.good[i] && mc.status[i] == Status::Oscillatory.code()).then(|| (mc.re[i], mc.im[i]))
+        reports_eigenvalue(self.good[i], mc.status[i]).then(|| (mc.re[i], mc.im[i]))
     }
 
     /// The exact solution's flags `(oscillatory, divergent)` at row `i`, where it is reported (a good row

@@ -4,7 +4,9 @@
 //! results as float64 and booleans).
 
 use super::csv_io::CsvRows;
-use super::evaluate::{result_columns, CaseValues, Evaluated, Rows, ValueColumn};
+use super::evaluate::{
+    reports_eigenvalue, result_columns, CaseValues, Evaluated, Rows, ValueColumn,
+};
 use super::header::Header;
 use super::{Append, Sink, Source};
 use crate::parquet::{
@@ -13,7 +15,7 @@ use crate::parquet::{
 };
 use crate::UserError;
 use parquet::data_type::ByteArray;
-use phugoid_core::{Method, Model, Status};
+use phugoid_core::{Method, Model};
 use rayon::prelude::*;
 use std::borrow::Cow;
 use std::path::Path;
@@ -187,10 +189,9 @@ impl ParquetSink {
     ) -> Result<Option<EncodedGroup>, UserError> {
         let n = chunk.good.len();
         let exact = chunk.exact()?;
-        // Row by row as [`Evaluated::eigenvalue`] reports, over the columns' slices; a NaN is null as in
-        // the CSV output's empty cell (a reported eigenvalue is finite: this keeps the rule of
-        // [`Cells::Real`] without relying on it).
-        let oscillatory_code = Status::Oscillatory.code();
+        // Row by row by the rule of [`Evaluated::eigenvalue`] ([`reports_eigenvalue`]), over the columns'
+        // slices; a NaN is null as in the CSV output's empty cell (a reported eigenvalue is finite: this
+        // keeps the rule of [`Cells::Real`] without relying on it).
         let part = |c: usize| {
             let mc = &chunk.results[c / 2];
             let source = if c.is_multiple_of(2) { &mc.re } else { &mc.im };
@@ -199,7 +200,7 @@ impl ParquetSink {
             let mut values = vec![0.0; n];
             let mut given_count = 0;
             for ((&good, &status), &x) in chunk.good.iter().zip(&mc.status).zip(source) {
-                let given = good & (status == oscillatory_code) & !x.is_nan();
+                let given = reports_eigenvalue(good, status) & !x.is_nan();
                 levels.push(i16::from(given));
                 values[given_count] = x;
                 given_count += usize::from(given);
