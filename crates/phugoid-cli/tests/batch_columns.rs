@@ -3,7 +3,7 @@
 //! say the same about every bad row (line or row, column, value, expected), CSV and Parquet, in and out,
 //! with `--skip-bad` and without, in one chunk and across chunks.
 
-use phugoid_cli::parquet::{Cells, Field, Kind, TableWriter};
+use phugoid_cli::parquet::{Cells, Field, Kind, Reals, TableWriter};
 use std::path::Path;
 use std::process::{Command, Output};
 mod common;
@@ -69,8 +69,11 @@ fn write_parquet(path: &Path) {
         .iter()
         .map(|n| Field::new(n.clone(), kind(n), "", ""))
         .collect();
-    let reals: Vec<Vec<Option<f64>>> = (0..head.len())
-        .map(|j| rows.iter().map(|r| r[j].parse().ok()).collect())
+    let reals: Vec<Reals> = (0..head.len())
+        .map(|j| {
+            let cells: Vec<Option<f64>> = rows.iter().map(|r| r[j].parse().ok()).collect();
+            Reals::from_options(&cells)
+        })
         .collect();
     let ints: Vec<Option<i64>> = rows
         .iter()
@@ -85,7 +88,7 @@ fn write_parquet(path: &Path) {
         .map(|(j, n)| match kind(n) {
             Kind::Text => Cells::Text(&text[j]),
             Kind::Integer => Cells::Integer(&ints),
-            _ => Cells::Nullable(&reals[j]),
+            _ => Cells::Reals(&reals[j]),
         })
         .collect();
     let mut w = TableWriter::create(path, &fields, &[]).unwrap();

@@ -447,7 +447,7 @@ fn a_bad_row_of_a_parquet_table_is_named_by_row_and_nothing_is_written() {
 /// The paper's derivatives as Parquet columns of `rows` equal rows, plus `extra` columns, through the
 /// CLI's writer.
 fn write_paper_table(path: &Path, rows: usize, drop: &str, extra: &[(&str, Vec<Option<f64>>)]) {
-    use phugoid_cli::parquet::{Cells, Field, Kind, TableWriter};
+    use phugoid_cli::parquet::{Cells, Field, Kind, Reals, TableWriter};
     let paper = [
         ("rx", -0.00071),
         ("rz", -0.00556),
@@ -468,14 +468,13 @@ fn write_paper_table(path: &Path, rows: usize, drop: &str, extra: &[(&str, Vec<O
         .iter()
         .map(|(n, _)| Field::new(*n, Kind::Real, "", ""))
         .collect();
+    let reals: Vec<Reals> = columns
+        .iter()
+        .map(|(_, c)| Reals::from_options(c))
+        .collect();
     let mut w = TableWriter::create(path, &fields, &[]).unwrap();
-    w.write(
-        &columns
-            .iter()
-            .map(|(_, c)| Cells::Nullable(c))
-            .collect::<Vec<_>>(),
-    )
-    .unwrap();
+    w.write(&reals.iter().map(Cells::Reals).collect::<Vec<_>>())
+        .unwrap();
     w.finish().unwrap();
 }
 

@@ -102,8 +102,6 @@ impl Field {
 pub enum Cells<'a> {
     /// Real values; NaN is null (the core's "no value").
     Real(&'a [f64]),
-    /// Real values with their nulls (a carried-through input column): `None` is null, a NaN stays NaN.
-    Nullable(&'a [Option<f64>]),
     /// Real values as read from a Parquet table: null where not given, a NaN stays NaN.
     Reals(&'a Reals),
     /// Flags as the core stores them: NaN null, `0.0` false, anything else true.
@@ -138,7 +136,6 @@ impl<'a> Cells<'a> {
         match self {
             Cells::Real(v) | Cells::Flag(v) => v.len(),
             Cells::RealLevels(_, levels) | Cells::FlagLevels(_, levels) => levels.len(),
-            Cells::Nullable(v) => v.len(),
             Cells::Reals(v) => v.len(),
             Cells::Integer(v) => v.len(),
             Cells::Status(v) => v.len(),
@@ -155,9 +152,7 @@ impl<'a> Cells<'a> {
     /// The kind of column these cells fill.
     pub fn kind(&self) -> Kind {
         match self {
-            Cells::Real(_) | Cells::Nullable(_) | Cells::Reals(_) | Cells::RealLevels(..) => {
-                Kind::Real
-            }
+            Cells::Real(_) | Cells::Reals(_) | Cells::RealLevels(..) => Kind::Real,
             Cells::Flag(_) | Cells::FlagLevels(..) => Kind::Flag,
             Cells::Integer(_) => Kind::Integer,
             Cells::Status(_) => Kind::Status,

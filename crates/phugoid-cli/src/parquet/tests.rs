@@ -349,8 +349,10 @@ fn reals_keep_their_nulls_and_bits_across_the_readers_batches() {
         |v: &[Option<f64>]| -> Vec<Option<u64>> { v.iter().map(|x| x.map(f64::to_bits)).collect() };
     let first = dir.path().join("a.parquet");
     let mut w = TableWriter::create(&first, &fields, &[]).unwrap();
-    w.write(&[Cells::Nullable(&with_nulls)]).unwrap();
-    w.write(&[Cells::Nullable(&without)]).unwrap();
+    w.write(&[Cells::Reals(&Reals::from_options(&with_nulls))])
+        .unwrap();
+    w.write(&[Cells::Reals(&Reals::from_options(&without))])
+        .unwrap();
     w.finish().unwrap();
     let read = |path: &Path| -> Vec<Reals> {
         let table = TableReader::open(path).unwrap();

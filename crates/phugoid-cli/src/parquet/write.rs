@@ -331,11 +331,6 @@ fn encode(
             (Cells::FlagLevels(v, levels), ColumnWriter::BoolColumnWriter(w)) => {
                 w.write_batch(v, Some(levels), None)?;
             }
-            (Cells::Nullable(v), ColumnWriter::DoubleColumnWriter(w)) => {
-                let values: Vec<f64> = v.iter().flatten().copied().collect();
-                def.extend(v.iter().map(|x| i16::from(x.is_some())));
-                w.write_batch(&values, Some(&def), None)?;
-            }
             (Cells::Reals(r), ColumnWriter::DoubleColumnWriter(w)) => match &r.given {
                 // Every row given: the values as they are, without a copy.
                 None => {
@@ -433,11 +428,7 @@ fn encode(
 fn encoded_size(cells: &Cells) -> usize {
     let n = cells.len();
     match cells {
-        Cells::Real(_)
-        | Cells::Nullable(_)
-        | Cells::Reals(_)
-        | Cells::RealLevels(..)
-        | Cells::Integer(_) => 8 * n,
+        Cells::Real(_) | Cells::Reals(_) | Cells::RealLevels(..) | Cells::Integer(_) => 8 * n,
         Cells::Flag(_) | Cells::FlagLevels(..) => n.div_ceil(8),
         Cells::Status(_) => n,
         Cells::Text(v) => v.iter().map(|s| s.len() + 4).sum(),
