@@ -13,6 +13,7 @@ pub mod html;
 pub mod methods;
 pub mod output;
 pub mod parquet;
+pub mod pipeline;
 pub mod plot;
 pub mod report;
 pub mod response;

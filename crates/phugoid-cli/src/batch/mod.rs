@@ -18,8 +18,8 @@
 //! [`phugoid_core::case_file::DerivativeTable`]; a table in another form row by row, each row a core
 //! [`Model`], in parallel) and evaluates the methods with the core's structure-of-arrays batch functions ([`phugoid_core::batch`], parallel inside),
 //! a [`Sink`] encodes the chunk's rows (CSV text or a Parquet row group, in parallel) while the next chunk
-//! is evaluated, and an [`Append`] adds the encoded chunks to the output in order, in a thread of its own
-//! ([`stream`]). The CSV source and sink are [`csv_io`]'s.
+//! is evaluated, and an [`Append`] adds the encoded chunks to the output in order ([`stream`], through
+//! the stages of [`crate::pipeline`], which the sweep's Parquet output shares). The CSV source and sink are [`csv_io`]'s.
 //!
 //! Nothing is written unless every row is good (or `--skip-bad` is given): a file output goes to a
 //! temporary file beside it, renamed when complete; standard output (and a pipe or device given as `-o`)
@@ -40,6 +40,7 @@ mod parquet_io;
 use crate::format::TableFormat;
 use crate::output::write_whole;
 use crate::parquet::{EncodedGroup, Kind};
+use crate::pipeline::Stages;
 use crate::UserError;
 use csv_io::{CsvSink, CsvSource};
 use evaluate::{BadRow, Evaluated, Rows};
@@ -141,8 +142,8 @@ pub trait Sink<R>: Sync {
     fn encode(&self, chunk: Evaluated<R>) -> Result<Self::Encoded, UserError>;
 }
 
-/// The output, which takes the encoded chunks in order (on a thread of its own).
-pub trait Append<E>: Send {
+/// The output, which takes the encoded chunks in order.
+pub trait Append<E> {
     /// Add a chunk after the ones before it.
     fn append(&mut self, encoded: E) -> Result<(), UserError>;
 }
@@ -328,19 +329,13 @@ struct Plan<'a> {
     place: &'static str,
 }
 
-/// Chunks read ahead of the evaluation, and encoded chunks waiting for the output, beyond the one each
-/// stage is working on: enough slack that a chunk slower in one stage does not stop the others, few
-/// enough that memory stays a handful of chunks.
-const AHEAD: usize = 1;
-
-/// Stream the rows of `source` through the evaluation and `sink`'s encoding into `out`, in four stages
-/// that overlap: the source reads the next chunks in a thread of its own, each chunk is encoded while
-/// the next one is evaluated (both in the thread pool), and the encoded chunks are appended to the
-/// output in a thread of its own, in order. At most [`AHEAD`] chunks wait between two stages. After a
-/// bad row (without `--skip-bad`) nothing more is encoded, but the rest is read and evaluated to count
-/// the bad rows.
+/// Stream the rows of `source` through the evaluation and `sink`'s encoding into `out`, through the
+/// stages of [`crate::pipeline`]: the source reads the next chunks in a thread of its own, each chunk is
+/// encoded while the next one is evaluated (both in the thread pool), and the encoded chunks are
+/// appended to the output in order. After a bad row (without `--skip-bad`) nothing more is encoded, but
+/// the rest is read and evaluated to count the bad rows.
 fn stream<S: Source, K: Sink<S::Rows>, A: Append<K::Encoded>>(
-    source: S,
+    mut source: S,
     sink: &K,
     out: &mut A,
     plan: &Plan,
@@ -353,70 +348,30 @@ fn stream<S: Source, K: Sink<S::Rows>, A: Append<K::Encoded>>(
         first: Vec::new(),
         count: 0,
     };
-    std::thread::scope(|scope| {
-        let (tx, rx) = std::sync::mpsc::sync_channel(AHEAD);
-        scope.spawn(move || {
-            let mut source = source;
-            loop {
-                let next = source
-                    .next_chunk(plan.chunk_rows)
-                    .map(|c| c.map(|rows| (rows, source.position())));
-                let last = !matches!(next, Ok(Some(_)));
-                // The receiver is gone when the run stopped on an error.
-                if tx.send(next).is_err() || last {
-                    return;
-                }
-            }
-        });
-        let (to_out, from_sink) = std::sync::mpsc::sync_channel::<K::Encoded>(AHEAD);
-        let writer = scope.spawn(move || {
-            for encoded in from_sink {
-                out.append(encoded)?;
-            }
-            Ok::<(), UserError>(())
-        });
-        let mut evaluate_all = || -> Result<u64, UserError> {
-            let mut pending: Option<Evaluated<S::Rows>> = None;
-            let mut rows = 0u64;
-            loop {
-                let next = rx.recv().unwrap_or(Ok(None))?;
-                let (encoded, evaluated) = rayon::join(
-                    || pending.take().map(|c| sink.encode(c)).transpose(),
-                    || {
-                        next.map(|(r, at)| {
-                            evaluate::evaluate(r, plan.header, plan.methods).map(|c| (c, at))
-                        })
-                        .transpose()
-                    },
-                );
-                // The output is gone when its thread stopped on an error: that error is the run's.
-                if let Some(e) = encoded? {
-                    if to_out.send(e).is_err() {
-                        return Ok(rows);
-                    }
-                }
-                let Some((mut chunk, at)) = evaluated? else {
-                    return Ok(rows);
-                };
+    let mut rows = 0u64;
+    let chunks = std::iter::from_fn(move || match source.next_chunk(plan.chunk_rows) {
+        Ok(Some(r)) => Some(Ok((r, source.position()))),
+        Ok(None) => None,
+        Err(e) => Some(Err(e)),
+    });
+    crate::pipeline::run(
+        chunks,
+        Stages {
+            evaluate: |(r, at)| evaluate::evaluate(r, plan.header, plan.methods).map(|c| (c, at)),
+            inspect: |(chunk, at): &mut (Evaluated<S::Rows>, u64)| {
                 rows += chunk.rows.len() as u64;
                 tally.note(std::mem::take(&mut chunk.bad));
-                progress.update(rows, at);
-                if !tally.failed() {
-                    pending = Some(chunk);
-                }
-            }
-        };
-        let evaluated = evaluate_all();
-        drop(to_out);
-        let written = writer
-            .join()
-            .unwrap_or_else(|_| Err(UserError("internal: the output thread stopped".into())));
-        written?;
-        if evaluated? == 0 {
-            return Err(no_rows(plan.file));
-        }
-        tally.finish(progress)
-    })
+                progress.update(rows, *at);
+                !tally.failed()
+            },
+            encode: |(chunk, _)| sink.encode(chunk),
+            append: |encoded| out.append(encoded),
+        },
+    )?;
+    if rows == 0 {
+        return Err(no_rows(plan.file));
+    }
+    tally.finish(progress)
 }
 
 /// The rows per chunk: [`DEFAULT_CHUNK_ROWS`] or the test hook's value.

@@ -15,16 +15,17 @@ pub use args::Args;
 pub use help::long_help;
 
 use crate::format::TableFormat;
+use crate::pipeline::Stages;
 use crate::plot;
 use crate::UserError;
 use args::{base_case, build_axis, group_axes, methods};
 use clap::ArgMatches;
-use phugoid_core::sweep::{self, Sweep};
+use phugoid_core::sweep::{self, Sweep, SweepTable};
 use phugoid_core::{CaseSpec, DimensionalSpec, LiftDrag};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use summary::summary;
-use table::{parquet_sink, write_header, Sink, TextSink};
+use table::{parquet_cells, parquet_sink, write_header, write_rows};
 
 /// Points per evaluated chunk when streaming a sweep to its output.
 const CHUNK: usize = 65_536;
@@ -51,74 +52,80 @@ const DAMPING_COLUMNS: [&str; 5] = [
     "exact_dominant_re",
 ];
 
-/// Evaluated chunks waiting to be written: one being written and this many ready keep the evaluation
-/// ahead of the writer in bounded memory.
-const CHUNKS_AHEAD: usize = 1;
-
-/// Evaluate the sweep chunk by chunk, writing every chunk to `sink`, keeping the curves of a one-parameter
-/// sweep and the failures. The next chunk is evaluated (on another thread, in parallel on rayon's pool)
-/// while this one is written, in order.
-fn stream(
-    sink: &mut dyn Sink,
+/// Evaluate the sweep chunk by chunk through the stages of [`crate::pipeline`], keeping the curves of a
+/// one-parameter sweep and the failures: the core evaluates the chunks (in parallel on rayon's pool) in
+/// the source's thread, each chunk is `encode`d (a Parquet row group, in parallel) while the next one is
+/// evaluated, and `append` writes the encoded chunks in order.
+fn stream<E: Send>(
     sweep: &Sweep,
     progress: Option<&indicatif::ProgressBar>,
-    curves: &mut Option<Curves>,
-    failures: &mut Vec<String>,
-    failure_count: &mut usize,
+    kept: &mut Kept,
+    encode: impl Fn(SweepTable) -> Result<E, UserError> + Sync,
+    append: impl FnMut(E) -> Result<(), UserError>,
 ) -> Result<(), UserError> {
     let name = sweep
         .grid()
         .axes()
         .first()
         .map_or("", |a| a.parameter.name());
-    std::thread::scope(|scope| {
-        let (ready, chunks) = std::sync::mpsc::sync_channel(CHUNKS_AHEAD);
-        scope.spawn(move || {
-            for table in sweep.chunks(CHUNK) {
-                // The writer stopped (an error): nothing more to evaluate.
-                if ready.send(table).is_err() {
-                    break;
+    crate::pipeline::run(
+        sweep.chunks(CHUNK).map(Ok),
+        Stages {
+            evaluate: Ok,
+            inspect: |table: &mut SweepTable| {
+                kept.note(sweep, name, table);
+                if let Some(p) = progress {
+                    p.inc(table.rows as u64);
                 }
+                true
+            },
+            encode,
+            append,
+        },
+    )
+}
+
+/// What a run keeps of its chunks for the plot and the summary.
+struct Kept {
+    curves: Option<Curves>,
+    /// The first failures' messages, and how many points failed.
+    failures: Vec<String>,
+    failure_count: usize,
+}
+
+impl Kept {
+    /// Keep what `table` (a chunk of `sweep`, whose first axis is `name`) adds to the curves and failures.
+    fn note(&mut self, sweep: &Sweep, name: &str, table: &SweepTable) {
+        if let Some(c) = self.curves.as_mut() {
+            if let Some(x) = table.values(name) {
+                c.x.extend_from_slice(x);
             }
-        });
-        // (On an error the receiver is dropped here, which stops the evaluating thread.)
-        for table in chunks {
-            sink.rows(&table)?;
-            if let Some(c) = curves.as_mut() {
-                if let Some(x) = table.values(name) {
-                    c.x.extend_from_slice(x);
-                }
-                for (k, m) in sweep.methods().iter().enumerate() {
-                    let re = table.values(&format!("{}_re", m.name())).unwrap_or(&[]);
-                    let im = table.values(&format!("{}_im", m.name())).unwrap_or(&[]);
-                    c.re[k].extend_from_slice(re);
-                    c.im[k].extend_from_slice(im);
-                }
-                if let Some(d) = c.damping.as_mut() {
-                    for (k, name) in DAMPING_COLUMNS.iter().enumerate() {
-                        let v = table.values(name).unwrap_or(&[]);
-                        if k == 4 {
-                            d[k].extend(v.iter().map(|x| -x));
-                        } else {
-                            d[k].extend_from_slice(v);
-                        }
+            for (k, m) in sweep.methods().iter().enumerate() {
+                let re = table.values(&format!("{}_re", m.name())).unwrap_or(&[]);
+                let im = table.values(&format!("{}_im", m.name())).unwrap_or(&[]);
+                c.re[k].extend_from_slice(re);
+                c.im[k].extend_from_slice(im);
+            }
+            if let Some(d) = c.damping.as_mut() {
+                for (k, name) in DAMPING_COLUMNS.iter().enumerate() {
+                    let v = table.values(name).unwrap_or(&[]);
+                    if k == 4 {
+                        d[k].extend(v.iter().map(|x| -x));
+                    } else {
+                        d[k].extend_from_slice(v);
                     }
                 }
             }
-            *failure_count += table.failures.len();
-            for f in table
-                .failures
-                .iter()
-                .take(3usize.saturating_sub(failures.len()))
-            {
-                failures.push(f.message.clone());
-            }
-            if let Some(p) = progress {
-                p.inc(table.rows as u64);
-            }
         }
-        Ok(())
-    })
+        self.failure_count += table.failures.len();
+        for f in table
+            .failures
+            .iter()
+            .take(3usize.saturating_sub(self.failures.len()))
+        {
+            self.failures.push(f.message.clone());
+        }
+    }
 }
 
 /// Run `phugoid sweep`.
@@ -219,44 +226,52 @@ pub fn run(args: Args, matches: &ArgMatches) -> Result<(), UserError> {
             ..
         })
     );
-    let mut curves = one_axis.then(|| Curves {
-        x: Vec::new(),
-        re: vec![Vec::new(); k],
-        im: vec![Vec::new(); k],
-        damping: trimmed.then(Default::default),
-    });
-    let mut failures = Vec::new();
-    let mut failure_count = 0;
+    let mut kept = Kept {
+        curves: one_axis.then(|| Curves {
+            x: Vec::new(),
+            re: vec![Vec::new(); k],
+            im: vec![Vec::new(); k],
+            damping: trimmed.then(Default::default),
+        }),
+        failures: Vec::new(),
+        failure_count: 0,
+    };
     let format = crate::format::choose(
         args.format,
         output.as_deref(),
         &[TableFormat::Csv, TableFormat::Jsonl, TableFormat::Parquet],
     )?;
-    let mut run_into = |sink: &mut dyn Sink| {
-        stream(
-            sink,
-            &sweep,
-            progress.as_ref(),
-            &mut curves,
-            &mut failures,
-            &mut failure_count,
-        )
-    };
     match (format, output.as_deref()) {
         (TableFormat::Parquet, Some(path)) => {
-            let mut sink = parquet_sink(&sweep, path)?;
-            run_into(&mut sink)?;
-            sink.finish()?;
+            let mut writer = parquet_sink(&sweep, path)?;
+            let encoder = writer.encoder();
+            stream(
+                &sweep,
+                progress.as_ref(),
+                &mut kept,
+                |table| encoder.encode(&parquet_cells(&table)),
+                |group| group.map_or(Ok(()), |g| writer.append(g)),
+            )?;
+            writer.finish()?;
         }
+        // The text writers format a chunk in parallel windows as they write it: the chunk itself is
+        // what they are given.
         _ => crate::output::write_to(output.as_deref(), |w| {
             write_header(w, &sweep, format)?;
-            run_into(&mut TextSink { w, format })
+            stream(&sweep, progress.as_ref(), &mut kept, Ok, |table| {
+                write_rows(w, &table, format)
+            })
         })?,
     }
     if let Some(p) = &progress {
         p.finish_and_clear();
     }
 
+    let Kept {
+        curves,
+        failures,
+        failure_count,
+    } = kept;
     if let (Some(path), Some(c)) = (&plot_path, &curves) {
         let axis = sweep.grid().axes()[0];
         let series = sweep

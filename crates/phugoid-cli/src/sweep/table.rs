@@ -1,5 +1,6 @@
 //! The sweep's table: header lines (case, axes, units) and rows, as CSV, JSON lines or Parquet. Each
-//! evaluated chunk goes to a [`Sink`]: text written to a stream, or a Parquet row group.
+//! evaluated chunk is written as text to a stream ([`write_rows`]) or encoded as a Parquet row group
+//! ([`parquet_cells`] for the table's encoder).
 
 use crate::format::TableFormat as Format;
 use crate::parquet::{self, Cells, Field, Kind, TableWriter};
@@ -10,34 +11,14 @@ use phugoid_core::Status;
 use std::io::Write;
 use std::path::Path;
 
-/// Where the evaluated chunks of a sweep go, in order.
-pub(super) trait Sink {
-    /// Write the rows of one chunk.
-    fn rows(&mut self, table: &SweepTable) -> Result<(), UserError>;
-}
-
-/// CSV or JSON lines into a stream (the header written first by [`write_header`]).
-pub(super) struct TextSink<'a> {
-    pub w: &'a mut dyn Write,
-    pub format: Format,
-}
-
-impl Sink for TextSink<'_> {
-    fn rows(&mut self, table: &SweepTable) -> Result<(), UserError> {
-        write_rows(self.w, table, self.format)
-    }
-}
-
-impl Sink for TableWriter {
-    fn rows(&mut self, table: &SweepTable) -> Result<(), UserError> {
-        let cells: Vec<Cells> = table
-            .columns
-            .iter()
-            .map(|c| Cells::of_core(c.kind, &c.values))
-            .chain(table.statuses.iter().map(|s| Cells::Status(&s.values)))
-            .collect();
-        self.write(&cells)
-    }
+/// A chunk's columns as its Parquet row group takes them: the core's columns, then the statuses.
+pub(super) fn parquet_cells(table: &SweepTable) -> Vec<Cells<'_>> {
+    table
+        .columns
+        .iter()
+        .map(|c| Cells::of_core(c.kind, &c.values))
+        .chain(table.statuses.iter().map(|s| Cells::Status(&s.values)))
+        .collect()
 }
 
 /// Every column of the sweep's table, in output order: the core's columns (name, unit, description,
