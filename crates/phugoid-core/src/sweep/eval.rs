@@ -250,36 +250,91 @@ impl Layout {
         out
     }
 
+    /// The columns a point's row buffer writes: all but the approximations' blocks ([`mode_columns`]).
+    fn row_columns(&self) -> Vec<usize> {
+        let approximations = self.block(1).start..self.real_roots;
+        (0..self.width)
+            .filter(|c| !approximations.contains(c))
+            .collect()
+    }
+
     pub(super) fn block(&self, k: usize) -> Range<usize> {
         let start = self.modes + k * self.mode_width;
         start..start + self.mode_width
     }
 }
 
-/// Write a mode's cells; returns its status.
+/// Cell `C` of a mode's block (re, im, dominant_re, oscillatory, divergent, damping_ratio, then period_s
+/// with scales): the one rule of [`fill_mode`] (a point's block) and [`mode_columns`] (a block of points'
+/// columns). NaN where the cell has no value.
+#[inline(always)]
+fn mode_cell<const C: usize>(roots: &Roots, scales: Option<&ReferenceScales>) -> f64 {
+    let flag = |b: bool| if b { 1.0 } else { 0.0 };
+    match (C, roots) {
+        (0, Roots::Oscillatory(l)) => l.0.re,
+        (1, Roots::Oscillatory(l)) => l.0.im,
+        (2, _) => roots.dominant().re,
+        (3, _) => flag(roots.is_oscillatory()),
+        (4, _) => flag(roots.is_divergent()),
+        (5, _) => roots.damping_ratio().unwrap_or(f64::NAN),
+        (MODE_CELLS, Roots::Oscillatory(l)) => match scales {
+            Some(s) => 2.0 * std::f64::consts::PI / s.rate_per_second(l.0.im).0,
+            None => f64::NAN,
+        },
+        _ => f64::NAN,
+    }
+}
+
+/// Write a mode's cells (`cells.len()` of them: [`MODE_CELLS`], with scales one more); returns its status.
 pub(super) fn fill_mode(
     cells: &mut [f64],
     roots: &Roots,
     scales: Option<&ReferenceScales>,
 ) -> Status {
-    cells.fill(f64::NAN);
-    let flag = |b: bool| if b { 1.0 } else { 0.0 };
-    if let Roots::Oscillatory(l) = roots {
-        cells[0] = l.0.re;
-        cells[1] = l.0.im;
-    }
-    cells[2] = roots.dominant().re;
-    cells[3] = flag(roots.is_oscillatory());
-    cells[4] = flag(roots.is_divergent());
-    if let Some(z) = roots.damping_ratio() {
-        cells[5] = z;
-    }
-    if let (Some(s), Roots::Oscillatory(l)) = (scales, roots) {
-        if cells.len() > MODE_CELLS {
-            cells[MODE_CELLS] = 2.0 * std::f64::consts::PI / s.rate_per_second(l.0.im).0;
-        }
+    for (c, cell) in cells.iter_mut().enumerate().take(MODE_CELLS + 1) {
+        *cell = match c {
+            0 => mode_cell::<0>(roots, scales),
+            1 => mode_cell::<1>(roots, scales),
+            2 => mode_cell::<2>(roots, scales),
+            3 => mode_cell::<3>(roots, scales),
+            4 => mode_cell::<4>(roots, scales),
+            5 => mode_cell::<5>(roots, scales),
+            _ => mode_cell::<MODE_CELLS>(roots, scales),
+        };
     }
     Status::of_roots(roots)
+}
+
+/// A method's block of columns over a block of points, column by column: `columns[c][j]` is cell `c` of
+/// [`fill_mode`] for `roots[j]` (with `scales[j]`), NaN where the method has no roots there.
+fn mode_columns(
+    columns: &mut [&mut [f64]],
+    roots: &[Option<Roots>],
+    scales: &[Option<ReferenceScales>],
+) {
+    fn fill<const C: usize>(
+        column: &mut [f64],
+        roots: &[Option<Roots>],
+        scales: &[Option<ReferenceScales>],
+    ) {
+        for ((cell, r), s) in column.iter_mut().zip(roots).zip(scales) {
+            *cell = match r {
+                Some(r) => mode_cell::<C>(r, s.as_ref()),
+                None => f64::NAN,
+            };
+        }
+    }
+    for (c, column) in columns.iter_mut().enumerate().take(MODE_CELLS + 1) {
+        match c {
+            0 => fill::<0>(column, roots, scales),
+            1 => fill::<1>(column, roots, scales),
+            2 => fill::<2>(column, roots, scales),
+            3 => fill::<3>(column, roots, scales),
+            4 => fill::<4>(column, roots, scales),
+            5 => fill::<5>(column, roots, scales),
+            _ => fill::<MODE_CELLS>(column, roots, scales),
+        }
+    }
 }
 
 pub(super) fn fill_real_roots(cells: &mut [f64], roots: &Roots) {
@@ -295,9 +350,10 @@ pub(super) fn fill_real_roots(cells: &mut [f64], roots: &Roots) {
     }
 }
 
-/// A point's cells other than the exact method's (which the tracking pass writes): what a dimensional
-/// point resolved to, every approximation (`approx[k - 1]` the roots of method `k`, `None` where it does
-/// not apply: [`block_roots`]), the ratios and the damping split.
+/// A point's cells other than the methods' (the exact method's are the tracking pass's, the
+/// approximations' [`mode_columns`]): what a dimensional point resolved to, the ratios and the damping
+/// split; and the approximations' statuses (`approx[k - 1]` the roots of method `k`, `None` where it does
+/// not apply: [`block_roots`]).
 fn other_cells(
     layout: &Layout,
     model: &Model,
@@ -312,7 +368,7 @@ fn other_cells(
     let scales = model.scales;
     for (k, roots) in (1..layout.methods.len()).zip(approx) {
         statuses[k] = match roots {
-            Some(roots) => fill_mode(&mut row[layout.block(k)], &roots, scales.as_ref()),
+            Some(roots) => Status::of_roots(&roots),
             None => Status::NotApplicable,
         };
     }
@@ -419,6 +475,14 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                     })
                     .collect();
                 let approx = block_roots(&layout.methods[1..], &models);
+                // The approximations' columns, method by method (`None` roots where a point has no exact
+                // solution: [`block_roots`] of no model).
+                let scales: Vec<Option<ReferenceScales>> =
+                    models.iter().map(|m| m.and_then(|m| m.scales)).collect();
+                for (k, roots) in (1..m).zip(&approx) {
+                    mode_columns(&mut cols[layout.block(k)], roots, &scales);
+                }
+                let row_columns = layout.row_columns();
                 let mut row = vec![f64::NAN; w];
                 let mut st = vec![Status::SolverFailed; m];
                 for (j, r) in resolved.iter().enumerate() {
@@ -453,8 +517,8 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                             Some(format!("exact: {e}"))
                         }
                     };
-                    for (col, value) in cols.iter_mut().zip(&row) {
-                        col[j] = *value;
+                    for &c in &row_columns {
+                        cols[c][j] = row[c];
                     }
                     for (col, value) in stats.iter_mut().zip(&st) {
                         col[j] = *value;
