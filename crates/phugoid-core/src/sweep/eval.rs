@@ -399,6 +399,10 @@ fn point_cells(case: &crate::Case, row: &mut [f64]) {
 /// enough that the per-block bookkeeping is negligible; a block's row buffer stays in cache.
 const BLOCK: usize = 256;
 
+/// Points whose row buffers a block holds before copying them into the columns: a few cache lines of
+/// each column at a time, the buffers within the first-level cache.
+const ROWS: usize = 32;
+
 /// The raw exact eigenvalues of a point and its scales, kept for the tracking pass.
 pub(super) type Raw = Option<([Complex64; 6], Option<ReferenceScales>)>;
 
@@ -483,9 +487,13 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                     mode_columns(&mut cols[layout.block(k)], roots, &scales);
                 }
                 let row_columns = layout.row_columns();
-                let mut row = vec![f64::NAN; w];
+                // The rows of up to ROWS points, then copied column by column: each column's cells
+                // written in a run (a store per point into every column would touch as many pages).
+                let mut rows = vec![f64::NAN; ROWS * w];
                 let mut st = vec![Status::SolverFailed; m];
                 for (j, r) in resolved.iter().enumerate() {
+                    let t = j % ROWS;
+                    let row = &mut rows[t * w..(t + 1) * w];
                     row.fill(f64::NAN);
                     failures[j] = match (r, exact_ev[j].take()) {
                         (Err(e), _) => {
@@ -498,14 +506,14 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                             // Exact: the raw eigenvalues are kept for the tracking pass, which writes
                             // the exact method's cells and status.
                             let roots = approx.iter().map(|a| a[j]);
-                            other_cells(&layout, model, case.as_ref(), roots, &mut row, &mut st);
+                            other_cells(&layout, model, case.as_ref(), roots, row, &mut st);
                             raw[j] = Some((ev, model.scales));
                             None
                         }
                         (Ok((_, case)), result) => {
                             // Without the exact solution no method is reported, only the point.
                             if let Some(case) = case {
-                                point_cells(case, &mut row);
+                                point_cells(case, row);
                             }
                             let e = match result {
                                 Some(Err(e)) => e,
@@ -517,8 +525,14 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                             Some(format!("exact: {e}"))
                         }
                     };
-                    for &c in &row_columns {
-                        cols[c][j] = row[c];
+                    if t + 1 == ROWS || j + 1 == resolved.len() {
+                        let first = j - t;
+                        for &c in &row_columns {
+                            let column = &mut cols[c][first..=j];
+                            for (cell, row) in column.iter_mut().zip(rows.chunks_exact(w)) {
+                                *cell = row[c];
+                            }
+                        }
                     }
                     for (col, value) in stats.iter_mut().zip(&st) {
                         col[j] = *value;
