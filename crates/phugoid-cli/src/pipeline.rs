@@ -118,7 +118,7 @@ mod tests {
                 },
                 inspect: |v: &mut u64| {
                     inspected.push(*v);
-                    *v % 2 == 0
+                    v.is_multiple_of(2)
                 },
                 encode: |v: u64| Ok(format!("{v}")),
                 append: |e: String| {
@@ -130,7 +130,7 @@ mod tests {
         .unwrap();
         let expected: Vec<String> = (0..200u64)
             .map(|k| k * 3)
-            .filter(|v| v % 2 == 0)
+            .filter(|v| v.is_multiple_of(2))
             .map(|v| v.to_string())
             .collect();
         assert_eq!(seen, expected);
