@@ -146,7 +146,7 @@ const TABLE: &[Entry] = &[
         full_model: false,
         neglects: PAPER_NEGLECTS,
         estimate: |m| phillips::phillips_quadratic(&m.derivatives),
-        roots: |m| phillips::phillips_quadratic_roots(&m.derivatives),
+        roots: |m| lane_roots(Method::PhillipsQuadratic, m),
     },
     Entry {
         method: Method::PhillipsFull,
@@ -309,8 +309,7 @@ pub fn estimate_roots(method: Method, model: &Model) -> Result<Roots, NotApplica
     Ok(roots)
 }
 
-/// The closed form of `method` for one airplane or lanes of them, where it is written lane-wise (`None`:
-/// `exact` and `phillips_quadratic`, whose complex arithmetic is not): `x` the derivatives the method
+/// The closed form of `method` for one airplane or lanes of them (`None` for `exact`): `x` the derivatives the method
 /// sees (for the paper's methods the effective ones, [`Model::effective`]; for `phillips_full`
 /// [`crate::longitudinal::FullDerivatives::effective`]), `e` and `rm_u` the full model's other terms (read
 /// by `phillips_full` alone), `cd_over_cl` C_D/C_L where known. The pair and whether (for one airplane:
@@ -344,8 +343,9 @@ pub(crate) fn lane_pair<T: Verdict>(
             let (r, why) = damping::ratios(x, why);
             (phillips::eq38_pair(rg, c, &r), why)
         }
+        Method::PhillipsQuadratic => phillips::quadratic_pair(x, why),
         Method::PhillipsFull => phillips_full::pair(x, e, rm_u, why),
-        Method::Exact | Method::PhillipsQuadratic => return None,
+        Method::Exact => return None,
     })
 }
 

@@ -6,10 +6,10 @@
 use super::NotApplicable;
 use crate::applicability::{is_zero, Verdict};
 use crate::damping::PhugoidRatios;
+use crate::derivatives::pitch_denominator;
 use crate::mode::{ModeSolution, PairLanes, Roots};
-use crate::simd::Real;
+use crate::simd::{Complex, Real};
 use crate::system::{normalize, Eigenvector};
-use crate::units::PerTau;
 use crate::Derivatives;
 use num_complex::Complex64;
 
@@ -92,15 +92,71 @@ impl ComplexCoefficients {
 /// eigenvalue for the upper sign. Where neither root lies above the real axis the approximation predicts
 /// no oscillation and the real parts of both roots are returned.
 pub fn eq22(d: &Derivatives, c: &ComplexCoefficients) -> Roots {
-    let b = 0.5 * (d.rx + d.rx_alpha * c.rxc);
-    let s = (b * b - d.rg * c.rzc).sqrt();
-    let (r1, r2) = (b + s, b - s);
-    let upper = if r1.im >= r2.im { r1 } else { r2 };
-    if upper.im > 0.0 {
-        Roots::Oscillatory(PerTau(upper))
-    } else {
-        Roots::from_pair(r1.re.into(), r2.re.into())
+    let cx = |z: Complex64| Complex::new(z.re, z.im);
+    eq22_pair(d.rx, d.rx_alpha, d.rg, cx(c.rxc), cx(c.rzc)).roots()
+}
+
+/// [`eq22`] of one airplane or lanes of them: `b = (R_x + R_x,alpha R_xc) / 2`, `lambda = b ± sqrt(b^2 -
+/// R_g R_zc)` with the algebraic square root of [`Complex::sqrt`], the root with the larger imaginary
+/// part where it is above the real axis, else the real parts of both.
+#[inline(always)]
+pub(crate) fn eq22_pair<T: Real>(
+    rx: T,
+    rx_alpha: T,
+    rg: T,
+    rxc: Complex<T>,
+    rzc: Complex<T>,
+) -> PairLanes<T> {
+    let zero = T::splat(0.0);
+    let half = T::splat(0.5);
+    let b = Complex::new(rx + rx_alpha * rxc.re, rx_alpha * rxc.im).scale(half);
+    let s = b.mul(b).sub(rzc.scale(rg)).sqrt();
+    let (r1, r2) = (b.add(s), b.sub(s));
+    let first = r2.im.le(r1.im);
+    let upper = Complex::new(
+        T::select(first, r1.re, r2.re),
+        T::select(first, r1.im, r2.im),
+    );
+    let osc = zero.lt(upper.im);
+    // Real roots: the real parts in order (a NaN puts the second first, as `Roots::from_pair`).
+    let ordered = r1.re.le(r2.re);
+    let (low, high) = (
+        T::select(ordered, r1.re, r2.re),
+        T::select(ordered, r2.re, r1.re),
+    );
+    PairLanes {
+        osc,
+        re: T::select(osc, upper.re, high),
+        im: T::select(osc, upper.im, zero),
+        low: T::select(osc, upper.re, low),
     }
+}
+
+/// The `phillips_quadratic` roots of one airplane or lanes of them (`d` in the order of
+/// [`Derivatives::to_array`]): Eq. (22) with the coefficients of Eqs. (16)-(17) at `w_n` of Eq. (33),
+/// each quantity computed as [`natural_frequency`] and [`ComplexCoefficients::exact`] compute it.
+#[inline(always)]
+pub(crate) fn quadratic_pair<T: Verdict>(d: &[T; 8], why: T::Why) -> (PairLanes<T>, T::Why) {
+    let [rx, rz, _, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = *d;
+    let den = pitch_denominator(rz_alpha, rm_alpha, rm_q);
+    let why = T::unless(
+        why,
+        is_zero(den) | !den.finite(),
+        NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"),
+    );
+    // Eqs. (26), (33).
+    let w2 = rg * (-rz * rm_alpha / den);
+    let why = T::unless(
+        why,
+        !T::splat(0.0).le(w2),
+        NotApplicable::NoNaturalFrequency,
+    );
+    let wn = w2.sqrt();
+    // Eqs. (16)-(17).
+    let big_d = Complex::new(den + wn * wn, wn * (rz_alpha + rm_q));
+    let rxc = Complex::new(rz * rm_q, -rz * wn).div(big_d);
+    let rzc = Complex::new(-rz * rm_alpha, T::splat(0.0)).div(big_d);
+    (eq22_pair(rx, rx_alpha, rg, rxc, rzc), why)
 }
 
 /// Eq. (29): Eq. (22) with the first-order coefficients of Eqs. (23)-(24) and `w_n` of Eq. (33).
@@ -201,21 +257,19 @@ pub fn phillips_level(d: &Derivatives, cd_over_cl: f64) -> Result<ModeSolution, 
     with_linearized_vector(d, roots)
 }
 
-/// The `phillips_quadratic` method: Eq. (22) with the coefficients of Eqs. (16)-(17) at `w_n` of Eq. (33),
-/// and the eigenvector of Eq. (20) with the same coefficients.
+/// The `phillips_quadratic` method: Eq. (22) with the coefficients of Eqs. (16)-(17) at `w_n` of Eq. (33)
+/// ([`phillips_quadratic_roots`]), and the eigenvector of Eq. (20) with the same coefficients.
 pub fn phillips_quadratic(d: &Derivatives) -> Result<ModeSolution, NotApplicable> {
+    let roots = phillips_quadratic_roots(d)?;
     let c = ComplexCoefficients::exact(d, natural_frequency(d)?);
-    let roots = eq22(d, &c);
     Ok(ModeSolution {
         roots,
         eigenvector: roots.oscillatory().and_then(|l| eigenvector(l.0, &c)),
     })
 }
 
-/// The roots of [`phillips_quadratic`] alone (no eigenvector).
+/// The roots of [`phillips_quadratic`] alone (no eigenvector): [`quadratic_pair`] of one airplane.
 pub fn phillips_quadratic_roots(d: &Derivatives) -> Result<Roots, NotApplicable> {
-    Ok(eq22(
-        d,
-        &ComplexCoefficients::exact(d, natural_frequency(d)?),
-    ))
+    let (pair, why) = quadratic_pair(&d.to_array(), Ok(()));
+    why.map(|()| pair.roots())
 }

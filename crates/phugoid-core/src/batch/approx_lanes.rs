@@ -17,7 +17,6 @@ use crate::approx::{self, Method};
 use crate::exact::structured::{Extras, FullInput, KernelInput};
 use crate::simd::{self, Compiled, Lanes, Real};
 use crate::status::Status;
-use crate::{Derivatives, Model};
 
 /// Airplanes side by side: one AVX-512 register per value (two AVX2 ones).
 const LANES: usize = 8;
@@ -241,8 +240,9 @@ impl Sink for PairOutput<'_> {
     }
 }
 
-/// The roots of every point of the chunk `cols` by the approximation `method` into `out` (its `re`,
-/// `im`, `status`), as [`super::approx_phugoid`] defines them.
+/// The roots of every point of the chunk `cols` by the approximation `method` (every one has a lane form,
+/// [`approx::has_lane_form`]) into `out` (its `re`, `im`, `status`), as [`super::approx_phugoid`] defines
+/// them.
 pub(super) fn roots_pass(
     method: Method,
     cols: &DerivativeColumns,
@@ -277,29 +277,11 @@ fn roots_pass_inline(
     cd_over_cl: Option<&[f64]>,
     out: &mut ModeOutput,
 ) {
-    let n = cols.len();
+    debug_assert!(approx::has_lane_form(method));
     let full = cols.is_full().then(|| FullChunk::new(cols));
     let full = full.as_ref();
     // Points the lane test of validity does not pass, decided again by `model_at`.
-    let mut redo = Vec::new();
-    if approx::has_lane_form(method) {
-        redo = lane_loop(method, cols, full, cd_over_cl, out);
-    } else {
-        // No lane form (complex arithmetic): point by point on the derivatives read once.
-        for i in 0..n {
-            let g: Group<f64> = read(cols, full, cd_over_cl, &One(i));
-            if !g.valid {
-                redo.push(i);
-                continue;
-            }
-            let model = Model {
-                cd_over_cl: g.cd_over_cl,
-                ..Model::from_derivatives(Derivatives::from_array(g.x))
-            };
-            write(out, i, approx::estimate_roots(method, &model));
-        }
-    }
-    for i in redo {
+    for i in lane_loop(method, cols, full, cd_over_cl, out) {
         match model_at(cols, full.is_some(), cd_over_cl, i) {
             Ok(model) => write(out, i, approx::estimate_roots(method, &model)),
             Err(status) => out.write_nan(i, status.code()),

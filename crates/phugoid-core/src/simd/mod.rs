@@ -20,9 +20,11 @@
 
 #[cfg(target_arch = "x86_64")]
 mod avx512;
+mod complex;
 mod lanes;
 mod streaming;
 
+pub(crate) use complex::Complex;
 pub(crate) use lanes::{LaneMask, Lanes};
 pub(crate) use streaming::BlockWriter;
 
