@@ -66,6 +66,54 @@ impl ModelColumns {
         self.cd_over_cl.push(r.unwrap_or(f64::NAN));
     }
 
+    /// Columns laid out by a reader column by column: row `i` holds a model where `has_model[i]`, its
+    /// values as [`ModelColumns::push`] writes them (the full model's terms zero where absent, C_D/C_L NaN
+    /// where not given); every other row is made the placeholder of a row without one here. All of the
+    /// same length.
+    pub(crate) fn from_columns(
+        mut base: [Vec<f64>; 8],
+        mut extras: [Vec<f64>; 8],
+        mut cd_over_cl: Vec<f64>,
+        has_model: &[bool],
+    ) -> Self {
+        let n = has_model.len();
+        debug_assert!(base.iter().chain(&extras).all(|c| c.len() == n) && cd_over_cl.len() == n);
+        for c in base.iter_mut().chain(&mut extras).chain([&mut cd_over_cl]) {
+            for (v, &m) in c.iter_mut().zip(has_model) {
+                if !m {
+                    *v = f64::NAN;
+                }
+            }
+        }
+        let full = extras
+            .iter()
+            .any(|c| c.iter().any(|&x| x != 0.0 && !x.is_nan()));
+        let any_cd_over_cl = cd_over_cl.iter().any(|x| !x.is_nan());
+        Self {
+            base,
+            extras,
+            cd_over_cl,
+            full,
+            any_cd_over_cl,
+        }
+    }
+
+    /// The same columns and flags, bit for bit (NaN placeholders included).
+    #[cfg(test)]
+    pub(crate) fn same_bits(&self, other: &Self) -> bool {
+        let bits = |c: &Vec<f64>| c.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let all = |s: &Self| {
+            s.base
+                .iter()
+                .chain(&s.extras)
+                .chain([&s.cd_over_cl])
+                .map(bits)
+                .collect::<Vec<_>>()
+        };
+        all(self) == all(other)
+            && (self.full, self.any_cd_over_cl) == (other.full, other.any_cd_over_cl)
+    }
+
     /// Number of rows.
     pub fn len(&self) -> usize {
         self.cd_over_cl.len()

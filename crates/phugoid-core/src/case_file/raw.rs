@@ -332,18 +332,20 @@ fn need(i: usize, value: Option<f64>) -> Result<f64, CaseError> {
 
 /// The indices in [`KEYS`] of the `[derivatives]` keys the rule of [`derivatives_model`] reads, found by
 /// name once.
-struct DerivativeKeys {
+pub(super) struct DerivativeKeys {
     /// In the order of [`Derivatives::NAMES`].
-    base: [usize; 8],
-    airspeed: usize,
-    chord: usize,
-    cd_over_cl: usize,
+    pub base: [usize; 8],
+    pub airspeed: usize,
+    pub chord: usize,
+    pub cd_over_cl: usize,
     /// In the order of [`FullDerivatives::EXTRA_NAMES`].
-    extras: [usize; 8],
+    pub extras: [usize; 8],
+    /// `rz_alpha_dot`, one of `extras` (the mass matrix's term).
+    pub rz_alpha_dot: usize,
 }
 
 impl DerivativeKeys {
-    fn get() -> &'static Self {
+    pub(super) fn get() -> &'static Self {
         use Table::Derivatives as D;
         static KEYS_OF_D: std::sync::OnceLock<DerivativeKeys> = std::sync::OnceLock::new();
         KEYS_OF_D.get_or_init(|| DerivativeKeys {
@@ -352,6 +354,7 @@ impl DerivativeKeys {
             chord: at(D, "chord"),
             cd_over_cl: at(D, "cd_over_cl"),
             extras: FullDerivatives::EXTRA_NAMES.map(|n| at(D, n)),
+            rz_alpha_dot: at(D, "rz_alpha_dot"),
         })
     }
 }

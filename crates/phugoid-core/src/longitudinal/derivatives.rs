@@ -132,7 +132,12 @@ impl FullDerivatives {
 
     /// `1 - R_z,alphadot`, the mass-matrix entry of the alpha row (`(m - Z_wdot) / m` dimensionally).
     pub fn mass_factor(&self) -> f64 {
-        1.0 - self.rz_alpha_dot
+        Self::mass_factor_of(self.rz_alpha_dot)
+    }
+
+    /// [`FullDerivatives::mass_factor`] of an `R_z,alphadot` alone.
+    pub(crate) fn mass_factor_of(rz_alpha_dot: f64) -> f64 {
+        1.0 - rz_alpha_dot
     }
 
     /// The eight entries Eq. (1) has in the full model's matrix: R_x, R_z, R_M with their speed-derivative
