@@ -102,8 +102,8 @@ impl DerivativeTable {
     /// terms with their defaults where absent, C_D/C_L with NaN where absent), each column read once,
     /// and `ok[i]` cleared for every row that is not certainly valid: a key its rule requires not given, a
     /// value [`crate::Model::validate`] rejects (not finite, `R_g <= 0`, `1 - R_z,alphadot = 0`, a reference
-    /// scale not positive), one reference scale without the other. A row left `ok` is one
-    /// [`derivatives_model`] accepts, with these values.
+    /// scale not positive), one reference scale without the other. A row is left `ok` exactly where
+    /// [`derivatives_model`] accepts it, with these values (the tests check both).
     fn accept(
         &self,
         columns: &[CaseColumn],
@@ -155,8 +155,8 @@ impl DerivativeTable {
 }
 
 /// Key `key`'s values over a chunk as its rule of absence ([`KEYS`]' [`Need`]) makes them: the given
-/// value, else its default, else NaN (optional), and `ok[i]` cleared where a required value is not given
-/// or a given one fails `accept`.
+/// value, else its default, else NaN (optional, or in a group: a reference scale), and `ok[i]` cleared
+/// where a required value is not given or a given one fails `accept`.
 fn read_key(
     key: usize,
     column: Option<CaseColumn>,
@@ -166,7 +166,8 @@ fn read_key(
     let n = ok.len();
     let absent = match KEYS[key].need {
         Need::Default(d) => Some(d),
-        Need::Optional => Some(f64::NAN),
+        // A reference scale may be absent with the other one (the caller pairs them).
+        Need::Optional | Need::InGroup(_) => Some(f64::NAN),
         _ => None,
     };
     let Some(column) = column else {
@@ -236,6 +237,9 @@ mod tests {
             })
             .collect();
         let chunk = table.read(&cols, skip);
+        // The column test is the rule itself: it passes exactly the rows that have a model.
+        let mut ok: Vec<bool> = skip.iter().map(|&s| !s).collect();
+        table.accept(&cols, &mut ok);
         let expected: Vec<Option<Result<Model, CaseError>>> = rows
             .iter()
             .zip(skip)
@@ -348,6 +352,9 @@ mod tests {
         assert_eq!(read_as_raw_cases(&names, &all, &skip, false), 11);
         let first: Vec<Vec<Option<f64>>> = all.iter().map(|r| r[..11].to_vec()).collect();
         assert_eq!(read_as_raw_cases(&names[..11], &first, &skip, false), 9);
+        // No reference scales, no full model's terms.
+        let nine: Vec<Vec<Option<f64>>> = all.iter().map(|r| r[..9].to_vec()).collect();
+        assert_eq!(read_as_raw_cases(&names[..9], &nine, &skip, false), 6);
         // A derivative no column gives: every row is missing it.
         let no_rm_q: Vec<Vec<Option<f64>>> = all
             .iter()
