@@ -76,7 +76,8 @@ impl<T: Real> Complex<T> {
 
     /// The principal square root (real part `>= 0`), algebraically: `t = sqrt((|z| + |re|) / 2)`, then
     /// `(t, im / 2t)` for `re >= 0` and `(|im| / 2t, ±t)` with the sign of `im` for `re < 0`; 0 at 0.
-    /// Both forms divide by the larger of the two parts, so neither cancels.
+    /// Both forms divide by the larger of the two parts, so neither cancels; finite wherever `|z| + |re|`
+    /// is (every `|z|` below `f64::MAX / 2`).
     #[inline(always)]
     pub(crate) fn sqrt(self) -> Self {
         let zero = T::splat(0.0);
