@@ -36,12 +36,7 @@ impl PhugoidRatios {
 #[inline(always)]
 pub(crate) fn ratios<T: Verdict>(d: &[T; 8], why: T::Why) -> (PhugoidRatios<T>, T::Why) {
     let [_, _, _, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = *d;
-    let den = pitch_denominator(rz_alpha, rm_alpha, rm_q);
-    let why = T::unless(
-        why,
-        is_zero(den) | !den.finite(),
-        NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"),
-    );
+    let (den, why) = checked_denominator(rz_alpha, rm_alpha, rm_q, why);
     let stability = rm_alpha / den;
     let r = PhugoidRatios {
         stability,
@@ -49,6 +44,24 @@ pub(crate) fn ratios<T: Verdict>(d: &[T; 8], why: T::Why) -> (PhugoidRatios<T>, 
         phase_divergence: rg * stability * (rz_alpha + rm_q) / den,
     };
     (r, why)
+}
+
+/// `R_M,alpha - R_z,alpha R_M,q`, the denominator of Eqs. (25)-(28) and (35)-(37), of one airplane or lanes
+/// of them, with `why` updated where it is zero or not finite (no ratio over it exists).
+#[inline(always)]
+pub(crate) fn checked_denominator<T: Verdict>(
+    rz_alpha: T,
+    rm_alpha: T,
+    rm_q: T,
+    why: T::Why,
+) -> (T, T::Why) {
+    let den = pitch_denominator(rz_alpha, rm_alpha, rm_q);
+    let why = T::unless(
+        why,
+        is_zero(den) | !den.finite(),
+        NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"),
+    );
+    (den, why)
 }
 
 /// Undamped natural frequency in 1/s from Eq. (38) without damping, Eq. (39):

@@ -5,8 +5,7 @@
 
 use super::NotApplicable;
 use crate::applicability::{is_zero, Verdict};
-use crate::damping::PhugoidRatios;
-use crate::derivatives::pitch_denominator;
+use crate::damping::{checked_denominator, PhugoidRatios};
 use crate::mode::{ModeSolution, PairLanes, Roots};
 use crate::simd::{Complex, Real};
 use crate::system::{normalize, Eigenvector};
@@ -23,12 +22,8 @@ pub struct ComplexCoefficients {
 }
 
 fn denominator(d: &Derivatives) -> Result<f64, NotApplicable> {
-    let den = d.pitch_denominator();
-    if den == 0.0 || !den.is_finite() {
-        Err(NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"))
-    } else {
-        Ok(den)
-    }
+    let (den, why) = checked_denominator(d.rz_alpha, d.rm_alpha, d.rm_q, Ok(()));
+    why.map(|()| den)
 }
 
 /// `R_xa = R_z R_M,q / (R_M,alpha - R_z,alpha R_M,q)`, Eq. (25).
@@ -56,12 +51,41 @@ pub fn rzp(d: &Derivatives) -> Result<f64, NotApplicable> {
 
 /// The dimensionless undamped natural frequency `w_n = sqrt(R_g R_za)`, Eq. (33).
 pub fn natural_frequency(d: &Derivatives) -> Result<f64, NotApplicable> {
-    let w2 = d.rg * rza(d)?;
-    if w2 >= 0.0 {
-        Ok(w2.sqrt())
-    } else {
-        Err(NotApplicable::NoNaturalFrequency)
-    }
+    let (den, why) = checked_denominator(d.rz_alpha, d.rm_alpha, d.rm_q, Ok(()));
+    let (wn, why) = natural_frequency_of(d.rz, d.rg, d.rm_alpha, den, why);
+    why.map(|()| wn)
+}
+
+/// [`natural_frequency`] of one airplane or lanes of them, `den` the denominator of Eq. (26)
+/// ([`checked_denominator`]), with `why` updated where `R_g R_za < 0` (no natural frequency).
+#[inline(always)]
+fn natural_frequency_of<T: Verdict>(rz: T, rg: T, rm_alpha: T, den: T, why: T::Why) -> (T, T::Why) {
+    // Eqs. (26), (33).
+    let w2 = rg * (-rz * rm_alpha / den);
+    let why = T::unless(
+        why,
+        !T::splat(0.0).le(w2),
+        NotApplicable::NoNaturalFrequency,
+    );
+    (w2.sqrt(), why)
+}
+
+/// Eqs. (16)-(17) of one airplane or lanes of them, `den` = `R_M,alpha - R_z,alpha R_M,q`: `(R_xc, R_zc)`
+/// (see [`ComplexCoefficients::exact`]).
+#[inline(always)]
+fn exact_coefficients<T: Real>(
+    rz: T,
+    rz_alpha: T,
+    rm_alpha: T,
+    rm_q: T,
+    den: T,
+    wn: T,
+) -> (Complex<T>, Complex<T>) {
+    let big_d = Complex::new(den + wn * wn, wn * (rz_alpha + rm_q));
+    (
+        Complex::new(rz * rm_q, -rz * wn).div(big_d),
+        Complex::new(-rz * rm_alpha, T::splat(0.0)).div(big_d),
+    )
 }
 
 impl ComplexCoefficients {
@@ -69,10 +93,17 @@ impl ComplexCoefficients {
     /// `R_xc = R_z (R_M,q - i w_n) / D`, `R_zc = -R_z R_M,alpha / D`, with
     /// `D = R_M,alpha - R_z,alpha R_M,q + w_n^2 + i w_n (R_z,alpha + R_M,q)`.
     pub fn exact(d: &Derivatives, wn: f64) -> Self {
-        let den = Complex64::new(d.pitch_denominator() + wn * wn, wn * (d.rz_alpha + d.rm_q));
+        let (rxc, rzc) = exact_coefficients(
+            d.rz,
+            d.rz_alpha,
+            d.rm_alpha,
+            d.rm_q,
+            d.pitch_denominator(),
+            wn,
+        );
         Self {
-            rxc: Complex64::new(d.rz * d.rm_q, -d.rz * wn) / den,
-            rzc: Complex64::new(-d.rz * d.rm_alpha, 0.0) / den,
+            rxc: Complex64::new(rxc.re, rxc.im),
+            rzc: Complex64::new(rzc.re, rzc.im),
         }
     }
 
@@ -134,28 +165,13 @@ pub(crate) fn eq22_pair<T: Real>(
 
 /// The `phillips_quadratic` roots of one airplane or lanes of them (`d` in the order of
 /// [`Derivatives::to_array`]): Eq. (22) with the coefficients of Eqs. (16)-(17) at `w_n` of Eq. (33),
-/// each quantity computed as [`natural_frequency`] and [`ComplexCoefficients::exact`] compute it.
+/// through the same code as [`natural_frequency`] and [`ComplexCoefficients::exact`].
 #[inline(always)]
 pub(crate) fn quadratic_pair<T: Verdict>(d: &[T; 8], why: T::Why) -> (PairLanes<T>, T::Why) {
     let [rx, rz, _, rg, rx_alpha, rz_alpha, rm_alpha, rm_q] = *d;
-    let den = pitch_denominator(rz_alpha, rm_alpha, rm_q);
-    let why = T::unless(
-        why,
-        is_zero(den) | !den.finite(),
-        NotApplicable::Singular("R_M,alpha - R_z,alpha R_M,q = 0"),
-    );
-    // Eqs. (26), (33).
-    let w2 = rg * (-rz * rm_alpha / den);
-    let why = T::unless(
-        why,
-        !T::splat(0.0).le(w2),
-        NotApplicable::NoNaturalFrequency,
-    );
-    let wn = w2.sqrt();
-    // Eqs. (16)-(17).
-    let big_d = Complex::new(den + wn * wn, wn * (rz_alpha + rm_q));
-    let rxc = Complex::new(rz * rm_q, -rz * wn).div(big_d);
-    let rzc = Complex::new(-rz * rm_alpha, T::splat(0.0)).div(big_d);
+    let (den, why) = checked_denominator(rz_alpha, rm_alpha, rm_q, why);
+    let (wn, why) = natural_frequency_of(rz, rg, rm_alpha, den, why);
+    let (rxc, rzc) = exact_coefficients(rz, rz_alpha, rm_alpha, rm_q, den, wn);
     (eq22_pair(rx, rx_alpha, rg, rxc, rzc), why)
 }
 
