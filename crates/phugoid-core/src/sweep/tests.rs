@@ -14,8 +14,8 @@ fn pool(threads: usize) -> rayon::ThreadPool {
     }
 }
 
-#[test]
-fn bit_identical_for_one_and_two_threads() {
+/// The Mechanics of Flight airplane on a drag polar, C_L from the trim (C_D/C_L from the polar).
+fn trimmed() -> DimensionalSpec {
     let mut spec = DimensionalSpec::from_case(&Case::mechanics_of_flight());
     spec.lift_drag = LiftDrag::Polar {
         polar: DragPolar {
@@ -25,6 +25,12 @@ fn bit_identical_for_one_and_two_threads() {
         },
         cl: None,
     };
+    spec
+}
+
+#[test]
+fn bit_identical_for_one_and_two_threads() {
+    let mut spec = trimmed();
     spec.air = Air::Altitude(Meters(1000.0));
     let a = Axis::linear(Parameter::Airspeed, 30.0, 90.0, 40).unwrap();
     let b = Axis::log(Parameter::Iyy, 1000.0, 100_000.0, 50).unwrap();
@@ -208,15 +214,7 @@ fn approximation_columns_are_the_scalar_estimates_bit_for_bit() {
     use crate::approx::estimate_roots;
     use crate::{Method, Model, Status};
 
-    let mut polar = DimensionalSpec::from_case(&Case::mechanics_of_flight());
-    polar.lift_drag = LiftDrag::Polar {
-        polar: DragPolar {
-            cd0: 0.02,
-            oswald: 0.85,
-            aspect_ratio: 6.0,
-        },
-        cl: None,
-    };
+    let polar = trimmed();
     let plain = DimensionalSpec::from_case(&Case::mechanics_of_flight());
     let mut no_ratio = Model::paper();
     no_ratio.cd_over_cl = None;
