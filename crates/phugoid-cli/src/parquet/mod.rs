@@ -32,6 +32,7 @@
 pub mod arrow_schema;
 mod guard;
 pub mod read;
+mod snappy;
 pub mod write;
 
 pub use read::{Chunks, Reals, TableReader, Utf8, Values};

@@ -3,6 +3,7 @@
 //! by [`TableWriter::finish`]. Dropped before that (an error, a panic), the
 //! temporary file is removed and the target is untouched; Ctrl-C removes it too ([`PendingFile`]).
 
+use super::snappy::{snappy_metadata, SnappyPages};
 use super::{arrow_schema, Cells, Field, Kind, COLUMNS_KEY, HEADER_KEY, UNITS_KEY};
 use crate::output::PendingFile;
 use crate::UserError;
@@ -104,8 +105,10 @@ impl TableWriter {
             .build()
             .map_err(|e| fail(&e))?;
         let builder = |text_dictionary: bool| {
+            // Every page is Snappy-compressed by the page writer (`snappy::SnappyPages`), which also
+            // names the codec in each column chunk's metadata: the column writers compress nothing.
             let mut props = WriterProperties::builder()
-                .set_compression(Compression::SNAPPY)
+                .set_compression(Compression::UNCOMPRESSED)
                 .set_dictionary_enabled(false)
                 .set_key_value_metadata(Some(key_values(fields, header)?));
             for f in fields {
@@ -245,7 +248,9 @@ impl GroupEncoder {
             return Ok(None);
         }
         // Each column is encoded and compressed into memory on its own thread, then the chunks are
-        // appended in order: the file is the same whatever the thread count.
+        // appended in order: the file is the same whatever the thread count. The definition levels of
+        // a column without nulls, made once for all of them.
+        let all_given = vec![1; rows];
         let columns = columns
             .par_iter()
             .enumerate()
@@ -254,7 +259,7 @@ impl GroupEncoder {
                     Some(false) => &self.plain_text,
                     _ => &self.props,
                 };
-                encode(cells, self.schema.column(j), props.clone())
+                encode(cells, &all_given, self.schema.column(j), props.clone())
             })
             .collect::<parquet::errors::Result<Vec<_>>>()
             .map_err(|e| fail_at(&self.target, &e))?;
@@ -293,9 +298,10 @@ fn fail_at(target: &Path, e: &dyn std::fmt::Display) -> UserError {
 }
 
 /// One column chunk encoded and compressed into memory: its bytes and what the row group needs to
-/// append them.
+/// append them. `all_given` holds a definition level `1` (a value) per row.
 fn encode(
     cells: &Cells,
+    all_given: &[i16],
     descr: ColumnDescPtr,
     props: WriterPropertiesPtr,
 ) -> parquet::errors::Result<(Bytes, ColumnCloseResult)> {
@@ -303,7 +309,7 @@ fn encode(
     // that the buffer is not grown and copied page after page.
     let mut sink = TrackedWrite::new(Vec::with_capacity(encoded_size(cells) + (64 << 10)));
     let close = {
-        let pages = Box::new(SerializedPageWriter::new(&mut sink));
+        let pages = Box::new(SnappyPages::new(SerializedPageWriter::new(&mut sink)));
         let mut writer = get_column_writer(descr, props, pages);
         let mut def: Vec<i16> = Vec::with_capacity(cells.len());
         match (cells, &mut writer) {
@@ -311,8 +317,7 @@ fn encode(
                 if !v.iter().any(|x| x.is_nan()) =>
             {
                 // No null: the values as they are, without a copy.
-                def.resize(v.len(), 1);
-                w.write_batch(v, Some(&def), None)?;
+                w.write_batch(v, Some(all_given), None)?;
             }
             (Cells::Real(v), ColumnWriter::DoubleColumnWriter(w)) => {
                 let mut values = Vec::with_capacity(v.len());
@@ -334,8 +339,7 @@ fn encode(
             (Cells::Reals(r), ColumnWriter::DoubleColumnWriter(w)) => match &r.given {
                 // Every row given: the values as they are, without a copy.
                 None => {
-                    def.resize(r.len(), 1);
-                    w.write_batch(&r.values, Some(&def), None)?;
+                    w.write_batch(&r.values, Some(all_given), None)?;
                 }
                 Some(given) => {
                     let values: Vec<f64> = r
@@ -371,12 +375,11 @@ fn encode(
                     .iter()
                     .map(|s| ByteArray::from(Bytes::from_static(s.name().as_bytes())))
                     .collect();
-                def.resize(v.len(), 1);
                 let values: Vec<ByteArray> = v
                     .iter()
                     .map(|s| names[usize::from(s.code())].clone())
                     .collect();
-                w.write_batch(&values, Some(&def), None)?;
+                w.write_batch(&values, Some(all_given), None)?;
             }
             (Cells::Text(v), ColumnWriter::ByteArrayColumnWriter(w)) => {
                 let mut values = Vec::with_capacity(v.len());
@@ -418,7 +421,9 @@ fn encode(
                 )))
             }
         }
-        writer.close()?
+        let mut close = writer.close()?;
+        close.metadata = snappy_metadata(close.metadata)?;
+        close
     };
     Ok((Bytes::from(sink.into_inner()?), close))
 }
