@@ -11,7 +11,8 @@ With `--formats parquet`: `phugoid sweep ... -o FILE.parquet` against `pyarrow.p
 program's own table (read back with `pyarrow.parquet.read_table`, not timed) with the CLI's settings:
 Snappy, dictionary encoding for the status columns only, statistics (pyarrow's default row groups of up to
 2^20 rows; `--pyarrow-default` also times pyarrow's own defaults, dictionaries on every column). There is no Parquet to standard output, so that column is `-`.
-Best of `--repeat` runs each, alternated. Target (issue 17): the sweep within 1.5x pyarrow's writing.
+Best of `--repeat` runs each, alternated; each timed run writes a new file (the previous output removed first,
+not timed). Target (issue 17): the sweep within 1.5x pyarrow's writing.
 
 python3 benches/sweep_vs_pyarrow.py [--bin target/release/phugoid] [--steps 1000] [--dir target/bench]
     [--formats csv,parquet] [--methods all,exact]
@@ -103,6 +104,9 @@ def main():
             inf = (1e9, 1e9)
             b = {"file": inf, "null": inf, "arrow": inf, "default": inf}
             for _ in range(a.repeat):
+                # Each timed run writes a new file, as pyarrow's first run does: replacing an existing
+                # output would add the file system's freeing of the old file's blocks to one side only.
+                target.unlink()
                 b["file"] = best(b["file"], timed(args + ["-o", str(target)]))
                 if fmt == "csv":
                     with open(os.devnull, "wb") as null:
@@ -113,6 +117,7 @@ def main():
                     if a.pyarrow_default:
                         writers["default"] = lambda: pyarrow_parquet(table, copy, True)
                 for key, write in writers.items():
+                    copy.unlink(missing_ok=True)
                     c, t = time.process_time(), time.perf_counter()
                     write()
                     b[key] = best(b[key], (time.perf_counter() - t, time.process_time() - c))
