@@ -22,7 +22,7 @@
 //! and readers) is enough for flat typed columns, so its `arrow` feature is not enabled: it would add the
 //! Arrow array, cast and IPC crates to every build (CI's included) for nothing the CLI uses. Snappy is the
 //! one codec compiled in (a small pure-Rust crate) and every column is Snappy-compressed, as pyarrow does
-//! by default: it halves a sweep's file. Numeric columns are written PLAIN (a dictionary of distinct
+//! by default (page by page by [`snappy`]'s page writer, its encoder and buffer kept per thread): it halves a sweep's file. Numeric columns are written PLAIN (a dictionary of distinct
 //! doubles only grows the file), status columns dictionary-encoded (a handful of distinct names), text
 //! columns dictionary-encoded in a row group whose cells repeat and PLAIN where they are nearly all
 //! distinct (a name per row: the dictionary would hold every cell and cost a hash of each).
