@@ -6,6 +6,21 @@ use crate::system::Eigenvector;
 use crate::units::{PerSecond, PerSecondRate, PerTau, ReferenceScales, Seconds};
 use num_complex::Complex64;
 
+/// `z.norm()` (`hypot`), bit for bit, without the call where a part is zero: `hypot(x, +-0)` is `|x|`
+/// (C's Annex F), the case of a real root, of the exact zeros of the rigid pair and of the product of a
+/// conjugate pair (whose imaginary part cancels exactly). A NaN part still goes to `hypot`, whose NaN
+/// keeps the sign it had.
+#[inline]
+pub(crate) fn magnitude(z: Complex64) -> f64 {
+    if z.im == 0.0 && !z.re.is_nan() {
+        z.re.abs()
+    } else if z.re == 0.0 && !z.im.is_nan() {
+        z.im.abs()
+    } else {
+        z.norm()
+    }
+}
+
 /// The two roots of a mode of Eq. (1) (the phugoid or the short period).
 ///
 /// An oscillatory mode is a complex-conjugate pair, stored by its member in the upper half-plane. A mode
@@ -88,7 +103,7 @@ impl Roots {
     /// Undamped natural frequency per unit tau, `sqrt(|lambda_1 lambda_2|)`.
     pub fn undamped_frequency(&self) -> f64 {
         let [a, b] = self.both();
-        (a * b).norm().sqrt()
+        magnitude(a * b).sqrt()
     }
 
     /// Damped frequency per unit tau (imaginary part); zero for real roots.
@@ -244,5 +259,65 @@ impl PairLanes<f64> {
         } else {
             Roots::Real([self.low, self.re])
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::generic::norms;
+
+    /// [`magnitude`] and [`norms`] against `norm()` bit for bit: zero parts of either sign, subnormal,
+    /// huge, infinite and NaN parts, conjugates and sign flips of the previous value, and values with
+    /// no shared magnitude.
+    #[test]
+    fn magnitudes_are_norm_bit_for_bit() {
+        let special = [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE / 8.0,
+            1e-300,
+            3.0e-3,
+            -0.7,
+            1.0,
+            4.0,
+            1e300,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        // A fixed sequence of varied values (an LCG's bits as doubles in a wide range).
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let mantissa = (state >> 12) as f64 / (1u64 << 52) as f64 - 0.5;
+            mantissa * 10f64.powi((state % 41) as i32 - 20)
+        };
+        let mut values: Vec<f64> = special.to_vec();
+        values.extend((0..400).map(|_| next()));
+        let bits = |x: f64| x.to_bits();
+        let mut checked = 0;
+        for &re in &values {
+            for &im in values.iter().step_by(7) {
+                let z = Complex64::new(re, im);
+                assert_eq!(bits(magnitude(z)), bits(z.norm()), "{z}");
+                let ws = [
+                    z,
+                    z.conj(),
+                    -z,
+                    Complex64::new(im, re),
+                    Complex64::new(next(), im),
+                ];
+                let got = norms(&ws);
+                for (w, n) in ws.iter().zip(got) {
+                    assert_eq!(bits(n), bits(w.norm()), "{w} after {z}");
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 10_000);
     }
 }

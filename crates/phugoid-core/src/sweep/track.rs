@@ -19,7 +19,7 @@
 use super::{Parameter, Sweep, SweepError};
 use crate::approx::estimate_roots;
 use crate::error::Error;
-use crate::mode::Roots;
+use crate::mode::{magnitude, Roots};
 use crate::{exact, Derivatives, Method, Model};
 use num_complex::Complex64;
 
@@ -92,14 +92,14 @@ fn dynamic(ev: &[Complex64; 6]) -> ([Complex64; 4], [f64; 4]) {
 
 /// `(a, b)` is a conjugate pair or two real roots, to `tol`. The conjugate test's magnitude
 /// `|a - conj(b)|` is at least the larger of its parts' magnitudes, so it is computed only when both parts
-/// are within `tol`.
+/// are within `tol` ([`magnitude`]: without `hypot` for an exact conjugate pair, whose difference is zero).
 fn admissible(a: Complex64, b: Complex64, tol: f64) -> bool {
     let real = a.im.abs() <= tol && b.im.abs() <= tol;
     if real {
         return true;
     }
     let d = a - b.conj();
-    d.re.abs() <= tol && d.im.abs() <= tol && d.norm() <= tol
+    d.re.abs() <= tol && d.im.abs() <= tol && magnitude(d) <= tol
 }
 
 /// A value at most `(z - w).norm()` as computed: a magnitude is at least its larger part's.
@@ -118,13 +118,16 @@ fn distance(pair: [Complex64; 2], prediction: [Complex64; 2], bound: Option<f64>
     if bound.is_some_and(|b| direct_low.min(swapped_low) >= b) {
         return None;
     }
-    let direct = (pair[0] - prediction[0]).norm() + (pair[1] - prediction[1]).norm();
+    // A conjugate pair against a conjugate prediction: the second difference is the first's conjugate,
+    // its magnitude computed once ([`exact::generic::norms`]).
+    let [a, b] = exact::generic::norms(&[pair[0] - prediction[0], pair[1] - prediction[1]]);
+    let direct = a + b;
     if swapped_low >= direct {
         // min(direct, swapped) is direct.
         return Some(direct);
     }
-    let swapped = (pair[0] - prediction[1]).norm() + (pair[1] - prediction[0]).norm();
-    Some(direct.min(swapped))
+    let [a, b] = exact::generic::norms(&[pair[0] - prediction[1], pair[1] - prediction[0]]);
+    Some(direct.min(a + b))
 }
 
 /// The predicted phugoid pair from the history of tracked pairs.
