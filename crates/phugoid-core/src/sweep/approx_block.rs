@@ -12,19 +12,22 @@ use crate::status::Status;
 use crate::Model;
 
 /// The roots of each of `methods` (approximations) at each of `models` in order: `None` where the method
-/// does not apply (an `Err` of [`estimate_roots`]) or the point has no model.
+/// does not apply (an `Err` of [`estimate_roots`]) or the point has no model. `table` holds the block's
+/// models as columns, row `j` that of `models[j]` where it has one (whatever it holds elsewhere, a point
+/// without a model reports none): the exact kernel's input too ([`super::kernel::block_eigenvalues`]).
 pub(super) fn block_roots(
     methods: &[Method],
     models: &[Option<&Model>],
+    table: &ModelColumns,
 ) -> Vec<Vec<Option<Roots>>> {
     let n = models.len();
+    debug_assert_eq!(table.len(), n);
     let scalar = |m: Method| -> Vec<Option<Roots>> {
         models
             .iter()
             .map(|model| model.and_then(|model| estimate_roots(m, model).ok()))
             .collect()
     };
-    let table = ModelColumns::from_models(models.iter().copied());
     let Ok(cols) = table.columns() else {
         // (Not reached: the columns are built with equal lengths.)
         return methods.iter().map(|&m| scalar(m)).collect();
@@ -128,7 +131,8 @@ mod tests {
         let mut overdamped = 0;
         for take in [refs.len(), 8, 11] {
             let refs = &refs[..take];
-            let got = block_roots(&Method::APPROXIMATIONS, refs);
+            let table = ModelColumns::from_models(refs.iter().copied());
+            let got = block_roots(&Method::APPROXIMATIONS, refs, &table);
             for (m, column) in Method::APPROXIMATIONS.iter().zip(&got) {
                 for (j, (model, r)) in refs.iter().zip(column).enumerate() {
                     let want = model.and_then(|model| estimate_roots(*m, model).ok());

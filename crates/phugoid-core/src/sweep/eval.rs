@@ -1,10 +1,11 @@
 //! Evaluation of grid points in parallel, written to rows and then turned into columns.
 
 use super::approx_block::block_roots;
-use super::kernel::{block_eigenvalues, ExactInput};
+use super::kernel::block_eigenvalues;
 use super::table::{Column, ColumnKind, PointFailure, Status, StatusColumn, SweepTable};
 use super::{track_pass, Sweep, SweepError};
 use crate::analysis::damping_split;
+use crate::batch::ModelColumns;
 use crate::handling::{self, Category};
 use crate::mode::Roots;
 use crate::units::ReferenceScales;
@@ -461,24 +462,22 @@ pub(crate) fn evaluate(sweep: &Sweep, range: Range<usize>) -> SweepTable {
                         sweep.resolve_with(&values, &mut density)
                     })
                     .collect();
-                // The exact eigenvalues of the block's points in lane groups.
-                let inputs: Vec<(usize, ExactInput)> = resolved
+                // The block's models as columns, read by the exact kernel and the approximations.
+                let resolved_models: Vec<Option<&Model>> = resolved
                     .iter()
-                    .enumerate()
-                    .filter_map(|(j, r)| r.as_ref().ok().map(|(m, _)| (j, ExactInput::of(m))))
+                    .map(|r| r.as_ref().ok().map(|(m, _)| m))
                     .collect();
+                let table = ModelColumns::from_models(resolved_models.iter().copied());
+                // The exact eigenvalues of the block's points in lane groups.
                 let mut exact_ev = vec![None; raw.len()];
-                block_eigenvalues(&inputs, &mut exact_ev);
+                block_eigenvalues(&table, &resolved_models, &mut exact_ev);
                 // The approximations of the points with an exact solution (the others report none).
-                let models: Vec<Option<&Model>> = resolved
+                let models: Vec<Option<&Model>> = resolved_models
                     .iter()
                     .zip(&exact_ev)
-                    .map(|(r, ev)| match (r, ev) {
-                        (Ok((model, _)), Some(Ok(_))) => Some(model),
-                        _ => None,
-                    })
+                    .map(|(m, ev)| m.filter(|_| matches!(ev, Some(Ok(_)))))
                     .collect();
-                let approx = block_roots(&layout.methods[1..], &models);
+                let approx = block_roots(&layout.methods[1..], &models, &table);
                 // The approximations' columns, method by method (`None` roots where a point has no exact
                 // solution: [`block_roots`] of no model).
                 let scales: Vec<Option<ReferenceScales>> =

@@ -118,7 +118,7 @@ fn a_figure_of_another_case_is_the_figure_on_that_case() {
 /// the range's first point ([`super::track::follow`]), the cells and the phugoid level from those roots.
 #[test]
 fn exact_columns_are_the_per_point_functions_followed_along_each_line() {
-    use super::kernel::{block_eigenvalues, ExactInput};
+    use super::kernel::{grouped_eigenvalues, ExactInput};
     use crate::handling::{criteria, ModeMeasures};
     use crate::mode::Roots;
     use crate::Status;
@@ -150,7 +150,7 @@ fn exact_columns_are_the_per_point_functions_followed_along_each_line() {
             }
             let model = sweep.model_at(i).unwrap();
             let mut ev = [None];
-            block_eigenvalues(&[(0, ExactInput::of(&model))], &mut ev);
+            grouped_eigenvalues(&[(0, ExactInput::of(&model))], &mut ev);
             let ev = ev[0].take().unwrap().unwrap();
             let (ph, _) = super::track::follow(&history, &ev);
             if ph != crate::exact::identify_modes(&ev).0 {
