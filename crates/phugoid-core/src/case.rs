@@ -213,6 +213,12 @@ impl Case {
     pub fn validate(&self) -> Result<(), InputError> {
         self.airplane.validate()?;
         self.condition.validate()?;
+        self.validate_coefficients()
+    }
+
+    /// The checks of [`Case::validate`] after the airplane's and the condition's, for a caller that has
+    /// checked those two itself (in that order or the other: an error found there comes first either way).
+    pub(crate) fn validate_coefficients(&self) -> Result<(), InputError> {
         self.aero.validate()?;
         if let Some(thrust) = &self.thrust {
             thrust.validate()?;

@@ -50,29 +50,40 @@ impl InputError {
     }
 }
 
+/// The error of a rejected value, out of line: the checks below run for every point of a sweep and
+/// every row of a batch, and inlined into their callers they keep only the test on the path taken.
+#[cold]
+#[inline(never)]
+fn rejected(field: &str, value: f64, expected: &'static str) -> InputError {
+    InputError::new(field, value, expected)
+}
+
 /// `value` must be finite.
+#[inline]
 pub fn finite(field: &str, value: f64) -> Result<f64, InputError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(InputError::new(field, value, "a finite number"))
+        Err(rejected(field, value, "a finite number"))
     }
 }
 
 /// `value` must be finite and strictly positive.
+#[inline]
 pub fn positive(field: &str, value: f64) -> Result<f64, InputError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(InputError::new(field, value, "a finite number > 0"))
+        Err(rejected(field, value, "a finite number > 0"))
     }
 }
 
 /// `value` must be finite and not negative.
+#[inline]
 pub fn non_negative(field: &str, value: f64) -> Result<f64, InputError> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(InputError::new(field, value, "a finite number >= 0"))
+        Err(rejected(field, value, "a finite number >= 0"))
     }
 }

@@ -157,7 +157,8 @@ impl DimensionalSpec {
             },
             thrust: self.thrust,
         };
-        case.validate()?;
+        // The condition and the airplane are checked above (before the polar uses them).
+        case.validate_coefficients()?;
         Ok(case)
     }
 
