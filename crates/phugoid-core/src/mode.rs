@@ -21,6 +21,22 @@ pub(crate) fn magnitude(z: Complex64) -> f64 {
     }
 }
 
+/// [`magnitude`] of each of `z` (its `norm()`, bit for bit), with a value whose parts have the
+/// magnitudes of the previous value's (the second of a conjugate pair, the rigid pair's second zero)
+/// taking the previous magnitude: `hypot(x, y)` depends on `|x|` and `|y|` only (C's Annex F), so it is
+/// the same bits without a second call.
+pub(crate) fn norms<const N: usize>(z: &[Complex64; N]) -> [f64; N] {
+    let mut previous: Option<(Complex64, f64)> = None;
+    z.map(|z| {
+        let n = match previous {
+            Some((p, n)) if p.re.abs() == z.re.abs() && p.im.abs() == z.im.abs() => n,
+            _ => magnitude(z),
+        };
+        previous = Some((z, n));
+        n
+    })
+}
+
 /// The two roots of a mode of Eq. (1) (the phugoid or the short period).
 ///
 /// An oscillatory mode is a complex-conjugate pair, stored by its member in the upper half-plane. A mode
@@ -265,7 +281,6 @@ impl PairLanes<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::exact::generic::norms;
 
     /// [`magnitude`] and [`norms`] against `norm()` bit for bit: zero parts of either sign, subnormal,
     /// huge, infinite and NaN parts, conjugates and sign flips of the previous value, and values with

@@ -16,7 +16,7 @@
 use super::dispatch::{Answer, Eigenvalues, Need, Tier};
 use super::ExactSolution;
 use crate::error::{Error, InputError};
-use crate::mode::{magnitude, ModeSolution, Roots};
+use crate::mode::{norms, ModeSolution, Roots};
 use crate::system::{normalize, system_matrix, Eigenvector};
 use crate::Derivatives;
 use nalgebra::{Matrix6, SMatrix, Schur};
@@ -116,22 +116,6 @@ pub(crate) fn sorted_with_norms(eigenvalues: &[Complex64; 6]) -> ([Complex64; 6]
     let mut order = [0, 1, 2, 3, 4, 5];
     order.sort_by(|&a, &b| norms[a].total_cmp(&norms[b]));
     (order.map(|k| eigenvalues[k]), order.map(|k| norms[k]))
-}
-
-/// [`magnitude`] of each of `z` (its `norm()`, bit for bit), with a value whose parts have the
-/// magnitudes of the previous value's (the second of a conjugate pair, the rigid pair's second zero)
-/// taking the previous magnitude: `hypot(x, y)` depends on `|x|` and `|y|` only (C's Annex F), so it is
-/// the same bits without a second call.
-pub(crate) fn norms<const N: usize>(z: &[Complex64; N]) -> [f64; N] {
-    let mut previous: Option<(Complex64, f64)> = None;
-    z.map(|z| {
-        let n = match previous {
-            Some((p, n)) if p.re.abs() == z.re.abs() && p.im.abs() == z.im.abs() => n,
-            _ => magnitude(z),
-        };
-        previous = Some((z, n));
-        n
-    })
 }
 
 /// The four dynamic roots (those of the quartic of the 4x4 block) paired and identified as

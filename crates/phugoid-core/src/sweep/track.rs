@@ -19,7 +19,7 @@
 use super::{Parameter, Sweep, SweepError};
 use crate::approx::estimate_roots;
 use crate::error::Error;
-use crate::mode::{magnitude, Roots};
+use crate::mode::{magnitude, norms, Roots};
 use crate::{exact, Derivatives, Method, Model};
 use num_complex::Complex64;
 
@@ -119,14 +119,14 @@ fn distance(pair: [Complex64; 2], prediction: [Complex64; 2], bound: Option<f64>
         return None;
     }
     // A conjugate pair against a conjugate prediction: the second difference is the first's conjugate,
-    // its magnitude computed once ([`exact::generic::norms`]).
-    let [a, b] = exact::generic::norms(&[pair[0] - prediction[0], pair[1] - prediction[1]]);
+    // its magnitude computed once ([`norms`]).
+    let [a, b] = norms(&[pair[0] - prediction[0], pair[1] - prediction[1]]);
     let direct = a + b;
     if swapped_low >= direct {
         // min(direct, swapped) is direct.
         return Some(direct);
     }
-    let [a, b] = exact::generic::norms(&[pair[0] - prediction[1], pair[1] - prediction[0]]);
+    let [a, b] = norms(&[pair[0] - prediction[1], pair[1] - prediction[0]]);
     Some(direct.min(a + b))
 }
 
