@@ -1,6 +1,7 @@
 //! A table written chunk by chunk in four overlapping stages, in order: the chunks come from a source in
 //! a thread of its own, each chunk is evaluated while the one before it is encoded (both in the thread
-//! pool, side by side; a chunk whose successor has not come yet is encoded at once), and the encoded chunks are appended to the output on the calling thread.
+//! pool, side by side; a chunk whose successor has not come yet is encoded at once), and the encoded
+//! chunks are appended to the output on the calling thread.
 //! `phugoid batch` (rows read, evaluated, encoded as CSV text or a Parquet row group) and `phugoid sweep`
 //! (chunks of the grid evaluated by the core, encoded as Parquet row groups or passed to the text
 //! writers) both run through [`run`].
@@ -63,21 +64,15 @@ where
         let worker = scope.spawn(move || -> Result<(), UserError> {
             let mut pending: Option<V> = None;
             loop {
-                let next = match pending.take() {
-                    None => rx.recv().ok(),
-                    Some(chunk) => match rx.try_recv() {
-                        Ok(next) => {
-                            pending = Some(chunk);
-                            Some(next)
-                        }
-                        Err(std::sync::mpsc::TryRecvError::Disconnected) => {
-                            pending = Some(chunk);
-                            None
-                        }
+                let next = match rx.try_recv() {
+                    Ok(next) => Some(next),
+                    Err(std::sync::mpsc::TryRecvError::Disconnected) => None,
+                    Err(std::sync::mpsc::TryRecvError::Empty) => match pending.take() {
+                        None => rx.recv().ok(),
                         // The next chunk is still coming (a source that evaluates as it reads, as the
                         // sweep's does): this one is encoded meanwhile rather than held until it comes,
                         // so that the output gets it a chunk sooner and one chunk fewer is in memory.
-                        Err(std::sync::mpsc::TryRecvError::Empty) => {
+                        Some(chunk) => {
                             if to_out.send(encode(chunk)?).is_err() {
                                 return Ok(());
                             }
