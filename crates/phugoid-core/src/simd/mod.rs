@@ -6,10 +6,11 @@
 //! - [`best`]: run a [`Compiled`] body compiled for the best instruction set the processor has (AVX-512F,
 //!   AVX2 or the baseline x86-64 target), chosen at run time.
 //! - [`best_group`]: the same for a body generic over a [`VectorGroup`]: eight lanes in explicit AVX-512
-//!   registers (`avx512::F8`) where the processor has them, four portable [`Lanes`] elsewhere. `F8` is
-//!   private to its module and made only there, after the processor check (an `avx512::Avx512` token
-//!   that only `is_x86_feature_detected!` gives): a safe caller cannot make one on a processor without
-//!   AVX-512.
+//!   registers (`avx512::F8`) where the processor has them, four in explicit AVX registers (`avx2::F4`)
+//!   where it has AVX2, four portable [`Lanes`] elsewhere. `F8` and `F4` are private to their modules and
+//!   made only there, after the processor check (an `avx512::Avx512` or `avx2::Avx2` token that only
+//!   `is_x86_feature_detected!` gives): a safe caller cannot make one on a processor without the
+//!   instruction set.
 //! - [`LineStream`] / [`BlockWriter`]: whole cache lines written with non-temporal stores.
 //!
 //! The kernels use only IEEE add, mul, div and sqrt and bitwise selects (no fused multiply-add), so every
@@ -18,6 +19,8 @@
 // Lane loops index several arrays in step: the plain form the vectorizer turns into SIMD.
 #![allow(clippy::needless_range_loop)]
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
 mod complex;
@@ -123,7 +126,7 @@ impl Real for f64 {
 pub(crate) enum Isa {
     /// The baseline target (SSE2 on x86-64).
     Baseline,
-    /// AVX2 (x86-64).
+    /// AVX2 (x86-64): [`best_group`] uses four lanes in explicit registers.
     Avx2,
     /// AVX-512F (x86-64): [`best_group`] uses eight lanes in explicit registers.
     Avx512,
@@ -240,16 +243,24 @@ pub(crate) trait OverGroups {
     fn run<G: VectorGroup>(self) -> Self::Out;
 }
 
-/// `body.run::<G>()` with the best group the processor has: eight lanes in explicit AVX-512 registers
-/// (where the compiler, given [`Lanes`], computes square roots and divisions lane by lane), otherwise
-/// [`VECTOR_LANES`] portable lanes compiled for AVX2 or the baseline.
+/// `body.run::<G>()` with the best group the processor has: eight lanes in explicit AVX-512 registers, or
+/// four in explicit AVX registers where it has AVX2 (where the compiler, given [`Lanes`], computes square
+/// roots and divisions lane by lane), otherwise [`VECTOR_LANES`] portable lanes compiled for the baseline.
 #[inline]
 pub(crate) fn best_group<B: OverGroups>(body: B) -> B::Out {
     #[cfg(target_arch = "x86_64")]
-    if current() == Isa::Avx512 {
-        if let Some(token) = avx512::Avx512::detect() {
-            return token.run(body);
+    match current() {
+        Isa::Avx512 => {
+            if let Some(token) = avx512::Avx512::detect() {
+                return token.run(body);
+            }
         }
+        Isa::Avx2 => {
+            if let Some(token) = avx2::Avx2::detect() {
+                return token.run(body);
+            }
+        }
+        Isa::Baseline => {}
     }
     struct Portable<B>(B);
     impl<B: OverGroups> Compiled for Portable<B> {
@@ -260,8 +271,8 @@ pub(crate) fn best_group<B: OverGroups>(body: B) -> B::Out {
         }
     }
     #[cfg(test)]
-    if current() == Isa::Avx512 {
-        // Forced to AVX-512 where it is absent: `forced` refuses that, so not reached.
+    if current() != Isa::Baseline {
+        // Forced to an instruction set that is absent: `forced` refuses that, so not reached.
         unreachable!()
     }
     best(Portable(body))
