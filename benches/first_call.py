@@ -16,6 +16,11 @@ the ratio first / warm is what a user of a one-shot script pays extra.
 fresh output mapped in one ``MADV_POPULATE_WRITE`` just before the chunk writes it; ``off``: a page fault per
 page), interleaved with the policies.
 
+The operating system's floor is printed beside them: a fresh process maps a fresh region of the call's
+output size (113 bytes per point: the eigenvalue, the eigenvector and the status) with the same
+``MADV_POPULATE_WRITE`` and nothing else. Its time per point is what a first call pays on top of a warm one
+however fast the computation is: a first call within 2x of a warm one needs this floor below a warm call.
+
 ``--policies`` sets ``PHUGOID_HUGE_PAGES`` in the children (``auto``: the package's rule from the kernel's
 THP ``defrag`` setting; ``advise``: always ``MADV_HUGEPAGE``; ``off``: never). Runs of the policies are
 interleaved so that the machine's state (free memory, its fragmentation) is shared between them. The THP
@@ -53,6 +58,26 @@ CHILD = textwrap.dedent(
 )
 
 
+FLOOR = textwrap.dedent(
+    """
+    import ctypes, json, mmap, time
+    import numpy as np
+    n = {n}
+    nbytes = n * (16 + 96 + 1)
+    region = mmap.mmap(-1, nbytes, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS)
+    addr = ctypes.addressof(ctypes.c_char.from_buffer(region))
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.madvise.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_int]
+    MADV_POPULATE_WRITE = 23
+    t0, c0 = time.perf_counter(), time.process_time()
+    if libc.madvise(addr, nbytes, MADV_POPULATE_WRITE) != 0:
+        # A kernel without it (before Linux 5.14): one fault per page, as the package then pays.
+        np.frombuffer(region, dtype=np.uint8)[::4096] = 1
+    print(json.dumps({{"floor": time.perf_counter() - t0, "floor_cpu": time.process_time() - c0}}))
+    """
+)
+
+
 def thp(name: str) -> str:
     try:
         with open(f"/sys/kernel/mm/transparent_hugepage/{name}") as f:
@@ -82,6 +107,12 @@ def run_child(n: int, threads: int, policy: str, populate: str) -> dict[str, flo
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
+def run_floor(n: int) -> dict[str, float]:
+    """The operating system's cost of mapping a fresh output of ``n`` points, in a fresh process."""
+    out = subprocess.run([sys.executable, "-c", FLOOR.format(n=n)], check=True, capture_output=True, text=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", nargs="+", type=float, default=[1e5, 1e6, 1e7])
@@ -101,9 +132,11 @@ def main() -> None:
         n = int(size)
         settings = [(p, q) for p in args.policies for q in args.populate]
         results: dict[tuple[str, str], list[dict[str, float]]] = {s: [] for s in settings}
+        floors: list[dict[str, float]] = []
         for _ in range(args.runs):
             for s in settings:
                 results[s].append(run_child(n, args.threads, *s))
+            floors.append(run_floor(n))
         for s in settings:
             cells = []
             for key in ("first", "first_cpu"):
@@ -114,6 +147,15 @@ def main() -> None:
                 cells.append(f"{runs:>26} {warm:>6.1f} {median / warm:>5.2f}x")
             label = s[0] if len(args.populate) == 1 else f"{s[0]}/{s[1]}"
             print(f"{n:>9} {label:>11} " + " ".join(cells))
+        warm = min(r["warm"] for rs in results.values() for r in rs) / n * 1e9
+        cells = []
+        for key in ("floor", "floor_cpu"):
+            values = [f[key] / n * 1e9 for f in floors]
+            median = sorted(values)[len(values) // 2]
+            runs = ", ".join(f"{v:.0f}" for v in values)
+            cells.append(f"{runs:>26} {'':>6} {median / warm:>5.2f}x")
+        # The floor against the fastest warm call: a first call costs at least 1 + this ratio.
+        print(f"{n:>9} {'OS floor':>11} " + " ".join(cells))
     print(f"free memory in >= 2 MiB blocks at end: {free_huge_blocks_mib():.0f} MiB")
 
 
