@@ -27,6 +27,11 @@ Wall-clock figures need an otherwise idle machine. CPU time (``time.process_time
 process) is printed beside them: on a loaded machine the CPU-time ratios still compare the work done, and
 CPU(threads=1) / CPU(threads=2) near 1 means the second thread adds no overhead (wall time would halve on two
 free cores).
+
+A virtual machine's speed can drift over the minutes between numpy's timings and phugoid's. So the
+single-threaded ratio against ``eig`` is also taken in ``--rounds`` rounds of one ``eig`` run followed at
+once by the best of three ``phugoid.exact(threads=1)`` calls (and three with ``out=``): each round's ratio
+compares two timings a second apart, and the spread of the rounds shows how far the machine drifted.
 """
 
 from __future__ import annotations
@@ -134,6 +139,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", nargs="+", type=float, default=[1e5, 1e6])
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds of eig and exact (t=1)")
     ap.add_argument("--airplanes", help="a .npy file of generated airplanes (cargo run --example generate_airplanes)")
     args = ap.parse_args()
     print(f"# phugoid {phugoid.__version__}, numpy {np.__version__}, Python {platform.python_version()}, "
@@ -193,6 +199,23 @@ def main() -> None:
         print(f"check: max rel. diff. vs numpy: exact {err_exact:.1e}, Eq. (34) {err_34:.1e}")
         print("first calls (wall ns/pt, exact / values / phillips, t=1 then t=2): "
               + " ".join(f"{t / n * 1e9:.1f}" for t in FIRST_CALLS))
+        if args.rounds > 0 and n <= 1_000_000:
+            interleaved(d, n, bufs, args.rounds)
+
+
+def interleaved(d: dict[str, np.ndarray], n: int, bufs: tuple[np.ndarray, ...], rounds: int) -> None:
+    """Rounds of one numpy ``eig`` run, then at once the best of three ``phugoid.exact(threads=1)`` calls
+    and three with ``out=``: the single-threaded ratio from timings a second apart (module docs)."""
+    plain, into = [], []
+    for _ in range(rounds):
+        (eig_wall, _), _ = numpy_eig(d, True)
+        (t_ex, _), _ = best(lambda: phugoid.exact(**d, threads=1), 3)
+        (t_out, _), _ = best(lambda: phugoid.exact(**d, threads=1, out=bufs), 3)
+        plain.append((eig_wall, t_ex))
+        into.append((eig_wall, t_out))
+    for label, pairs in (("exact t=1", plain), ("exact out= t=1", into)):
+        cells = ", ".join(f"{e / t:.0f}x ({e / n * 1e9:.0f} / {t / n * 1e9:.1f} ns)" for e, t in pairs)
+        print(f"interleaved, eig / phugoid.{label}, wall, by round: {cells}")
 
 
 if __name__ == "__main__":
