@@ -75,7 +75,7 @@ fn vectors<G: VectorGroup, S: Source>(
                 *c = G::select(oscillatory, *c, nan);
             }
         }
-        G::push(&mut written, &G::point_major(&z));
+        G::write(&mut written, &z);
         let ok = structured::anchored(norm2, zeta2) & sound & norm2.finite();
         // (A real root whose vector is NaN anyway needs no second look.)
         let ok = if how.real_pairs {

@@ -14,6 +14,7 @@
 //! which checks the processor (AVX2 implies AVX). The methods are `#[inline(always)]`, so that they are
 //! compiled into `run`'s `#[target_feature(enable = "avx2")]` function.
 
+use super::streaming::Place;
 use super::{BlockWriter, OverGroups, Real, VectorGroup};
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
@@ -181,21 +182,24 @@ impl Real for F4 {
 }
 
 /// Six complex components of four points, `z[2c] + i z[2c + 1]` for component `c`, as the points' vectors
-/// one after the other (point `p` at `12 p .. 12 p + 12`, `[re, im]` interleaved): each component pair
-/// unpacked into 128-bit `[re, im]` blocks (points 0 and 2 in one register, 1 and 3 in the other), then
-/// two blocks of one point joined per store (`vperm2f128`), where the compiler, given the same as index
-/// arithmetic, gathers and scatters.
+/// one after the other into `out` (point `p` at `12 p .. 12 p + 12`, `[re, im]` interleaved): each
+/// component pair unpacked into 128-bit `[re, im]` blocks (points 0 and 2 in one register, 1 and 3 in the
+/// other), then two blocks of one point joined per store (`vperm2f128`), where the compiler, given the
+/// same as index arithmetic, gathers and scatters. Stored straight from the registers, with non-temporal
+/// stores where `stream` (`out` then starts a 64-byte aligned line), so that the values do not go through
+/// a block on the stack and a copy.
 #[inline(always)]
-fn point_major(z: &[F4; 12]) -> [f64; 48] {
+fn point_major(z: &[F4; 12], out: &mut [f64; 48], stream: bool) {
+    debug_assert!(!stream || (out.as_ptr() as usize).is_multiple_of(64));
     // SAFETY: AVX (module documentation); every store writes 4 values at `12 p + 4 k`, p < 4, k < 3, of
-    // `out`.
+    // `out`; with `stream`, `out` is 64-byte aligned (a `Place::Streamed`), so each of these stores is at a
+    // 32-byte boundary, as vmovntpd requires.
     unsafe {
         // even[c]: component c of point 0 (low block) and point 2 (high); odd[c]: points 1 and 3.
         let even: [__m256d; 6] =
             std::array::from_fn(|c| _mm256_unpacklo_pd(z[2 * c].0, z[2 * c + 1].0));
         let odd: [__m256d; 6] =
             std::array::from_fn(|c| _mm256_unpackhi_pd(z[2 * c].0, z[2 * c + 1].0));
-        let mut out = [0.0; 48];
         for k in 0..3 {
             let (a, b) = (2 * k, 2 * k + 1);
             let stores = [
@@ -205,27 +209,34 @@ fn point_major(z: &[F4; 12]) -> [f64; 48] {
                 (3, _mm256_permute2f128_pd::<0x31>(odd[a], odd[b])),
             ];
             for (p, v) in stores {
-                _mm256_storeu_pd(out.as_mut_ptr().add(12 * p + 4 * k), v);
+                let at = out.as_mut_ptr().add(12 * p + 4 * k);
+                if stream {
+                    _mm256_stream_pd(at, v);
+                } else {
+                    _mm256_storeu_pd(at, v);
+                }
             }
         }
-        out
     }
 }
 
 impl VectorGroup for F4 {
     const POINTS: usize = 4;
-    type Block = [f64; 48];
     #[inline(always)]
     fn load(x: &[f64]) -> Self {
         F4::load(x)
     }
     #[inline(always)]
-    fn point_major(z: &[Self; 12]) -> Self::Block {
-        point_major(z)
-    }
-    #[inline(always)]
-    fn push(out: &mut BlockWriter, block: &Self::Block) {
-        out.push_block(block);
+    fn write(out: &mut BlockWriter, z: &[Self; 12]) {
+        match out.place::<48>() {
+            Some(Place::Cached(place)) => point_major(z, place, false),
+            Some(Place::Streamed(place)) => point_major(z, place, true),
+            None => {
+                let mut block = [0.0; 48];
+                point_major(z, &mut block, false);
+                out.push_block(&block);
+            }
+        }
     }
     #[inline(always)]
     fn lane(m: Self::Mask, l: usize) -> bool {

@@ -231,18 +231,13 @@ fn point_major(z: &[F8; 12]) -> [f64; 96] {
 
 impl VectorGroup for F8 {
     const POINTS: usize = 8;
-    type Block = [f64; 96];
     #[inline(always)]
     fn load(x: &[f64]) -> Self {
         F8::load(x)
     }
     #[inline(always)]
-    fn point_major(z: &[Self; 12]) -> Self::Block {
-        point_major(z)
-    }
-    #[inline(always)]
-    fn push(out: &mut BlockWriter, block: &Self::Block) {
-        out.push_block(block);
+    fn write(out: &mut BlockWriter, z: &[Self; 12]) {
+        out.push_block(&point_major(z));
     }
     #[inline(always)]
     fn lane(m: Self::Mask, l: usize) -> bool {

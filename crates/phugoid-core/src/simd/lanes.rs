@@ -138,24 +138,19 @@ impl<const L: usize> Lanes<L> {
 
 impl VectorGroup for Lanes<VECTOR_LANES> {
     const POINTS: usize = VECTOR_LANES;
-    type Block = [f64; 12 * VECTOR_LANES];
     #[inline(always)]
     fn load(x: &[f64]) -> Self {
         Lanes::load(x)
     }
     #[inline(always)]
-    fn point_major(z: &[Self; 12]) -> Self::Block {
+    fn write(out: &mut BlockWriter, z: &[Self; 12]) {
         let mut points = [0.0; 12 * VECTOR_LANES];
         for l in 0..VECTOR_LANES {
             for j in 0..12 {
                 points[12 * l + j] = z[j].0[l];
             }
         }
-        points
-    }
-    #[inline(always)]
-    fn push(out: &mut BlockWriter, block: &Self::Block) {
-        out.push_block(block);
+        out.push_block(&points);
     }
     #[inline(always)]
     fn lane(m: Self::Mask, l: usize) -> bool {

@@ -217,19 +217,16 @@ pub(crate) fn best<C: Compiled>(body: C) -> C::Out {
     body.run()
 }
 
-/// A lane group of the eigenvector pass: how it loads, how its vectors become point-major values, how it
-/// reads a lane's flag.
+/// A lane group of the eigenvector pass: how it loads, how it writes its vectors point-major, how it reads
+/// a lane's flag.
 pub(crate) trait VectorGroup: Real {
     /// Points per group.
     const POINTS: usize;
-    /// The group's vectors, point after point (`12 * POINTS` values).
-    type Block;
     /// Lanes `x[0..POINTS]`. Panics if `x` is shorter.
     fn load(x: &[f64]) -> Self;
-    /// Components `z[2c] + i z[2c + 1]` of every lane, point-major.
-    fn point_major(z: &[Self; 12]) -> Self::Block;
-    /// Append the block to `out`.
-    fn push(out: &mut BlockWriter, block: &Self::Block);
+    /// Append to `out` the components `z[2c] + i z[2c + 1]` of every lane, point after point (`12 * POINTS`
+    /// values: point `p` at `12 p .. 12 p + 12`, `[re, im]` interleaved). Panics past the end of `out`.
+    fn write(out: &mut BlockWriter, z: &[Self; 12]);
     /// Lane `l` of a mask.
     fn lane(m: Self::Mask, l: usize) -> bool;
 }

@@ -143,6 +143,26 @@ impl<'a> LineStream<'a> {
         self.pos += LINE;
     }
 
+    /// The next `N` elements of `dst` (`N` a multiple of 8), taken as written, where they start a whole
+    /// 64-byte aligned line with nothing pending: a lane group can then stream its registers there itself
+    /// (whole lines, so no line is written partly by each kind of store). `None` elsewhere (the head, a
+    /// pending part line, the end of `dst`), and the caller pushes instead.
+    #[inline(always)]
+    fn whole_lines<const N: usize>(&mut self) -> Option<&mut [f64; N]> {
+        const { assert!(N.is_multiple_of(LINE)) };
+        if self.pos < self.head || self.pending_len != 0 {
+            return None;
+        }
+        let place: &mut [f64; N] = self.dst.get_mut(self.pos..self.pos + N)?.try_into().ok()?;
+        // Holds by construction of `head` (whole lines from it on); tested so that a caller's aligned
+        // stores can rely on it.
+        if !(place.as_ptr() as usize).is_multiple_of(LINE * std::mem::size_of::<f64>()) {
+            return None;
+        }
+        self.pos += N;
+        Some(place)
+    }
+
     /// Write what is pending (ordinary stores) and fence the non-temporal stores. Returns the number of
     /// elements written.
     pub(crate) fn finish(self) -> usize {
@@ -155,6 +175,15 @@ impl<'a> LineStream<'a> {
         };
         end
     }
+}
+
+/// Where the next block of a [`BlockWriter`] goes, for a lane group that stores its registers there itself
+/// ([`BlockWriter::place`]).
+pub(crate) enum Place<'a, const N: usize> {
+    /// Write with ordinary stores.
+    Cached(&'a mut [f64; N]),
+    /// Write with non-temporal stores: the place starts a 64-byte aligned line.
+    Streamed(&'a mut [f64; N]),
 }
 
 /// A pass's output written front to back, block after block: with ordinary stores (the values end in
@@ -187,6 +216,22 @@ impl<'a> BlockWriter<'a> {
                 *pos += N;
             }
             BlockWriter::Streamed(s) => s.push_block(values),
+        }
+    }
+
+    /// The place of the next `N` values (a multiple of 8), taken as written, for a caller that stores them
+    /// there itself, every one of them: cached, or streamed where they start a whole line with nothing
+    /// pending. `None` where the caller must push them instead ([`BlockWriter::push_block`]): a streamed
+    /// output's head or a pending part line, or past the end.
+    #[inline(always)]
+    pub(crate) fn place<const N: usize>(&mut self) -> Option<Place<'_, N>> {
+        match self {
+            BlockWriter::Cached { dst, pos } => {
+                let place: &mut [f64; N] = dst.get_mut(*pos..*pos + N)?.try_into().ok()?;
+                *pos += N;
+                Some(Place::Cached(place))
+            }
+            BlockWriter::Streamed(s) => s.whole_lines::<N>().map(Place::Streamed),
         }
     }
 
@@ -240,6 +285,68 @@ mod tests {
                     s.push(&values[at..]);
                     assert_eq!(s.finish(), total);
                     let case = format!("offset {offset}, lead {lead}, blocks {blocks}");
+                    check_written(&backing, offset, total, &case);
+                }
+            }
+        }
+    }
+
+    /// Blocks written through `place` where it gives one (else pushed), after a push of any size, at every
+    /// offset of the destination, cached and streamed: the values in order, nothing outside the range
+    /// touched; a cached place always given, a streamed one always at a line boundary, and given exactly
+    /// where the values before it end on a line boundary (then for every block).
+    #[test]
+    fn places_write_in_order_at_any_alignment() {
+        let mut backing = vec![-1.0; 700];
+        for offset in 0..LINE {
+            for lead in [0, 1, 3, 7, 8, 13] {
+                for stream in [false, true] {
+                    backing.fill(-1.0);
+                    let blocks = 6;
+                    let total = lead + 48 * blocks + 5;
+                    let dst = &mut backing[offset..offset + total];
+                    let misaligned = (dst.as_ptr() as usize / std::mem::size_of::<f64>()) % LINE;
+                    let on_lines = (misaligned + lead).is_multiple_of(LINE);
+                    let mut w = BlockWriter::new(dst, stream);
+                    let values: Vec<f64> = (0..total).map(|i| i as f64).collect();
+                    if let BlockWriter::Streamed(s) = &mut w {
+                        s.push(&values[..lead]);
+                    } else if let BlockWriter::Cached { dst, pos } = &mut w {
+                        dst[..lead].copy_from_slice(&values[..lead]);
+                        *pos = lead;
+                    }
+                    let mut at = lead;
+                    let mut placed = 0;
+                    for _ in 0..blocks {
+                        let block: [f64; 48] = std::array::from_fn(|k| values[at + k]);
+                        match w.place::<48>() {
+                            Some(Place::Cached(p)) => {
+                                assert!(!stream);
+                                *p = block;
+                                placed += 1;
+                            }
+                            Some(Place::Streamed(p)) => {
+                                assert!(stream);
+                                assert!((p.as_ptr() as usize).is_multiple_of(64));
+                                *p = block;
+                                placed += 1;
+                            }
+                            None => w.push_block(&block),
+                        }
+                        at += 48;
+                    }
+                    let expected = if !stream || on_lines { blocks } else { 0 };
+                    assert_eq!(placed, expected, "offset {offset}, lead {lead}, stream {stream}");
+                    match w {
+                        BlockWriter::Streamed(mut s) => {
+                            s.push(&values[at..]);
+                            assert_eq!(s.finish(), total);
+                        }
+                        BlockWriter::Cached { dst, pos } => {
+                            dst[pos..].copy_from_slice(&values[at..]);
+                        }
+                    }
+                    let case = format!("offset {offset}, lead {lead}, stream {stream}");
                     check_written(&backing, offset, total, &case);
                 }
             }
