@@ -130,3 +130,18 @@ def test_fresh_and_reused_outputs_of_a_streamed_size_agree(pool) -> None:
             np.testing.assert_array_equal(got[1], kept[1])
         del reused
         gc.collect()
+
+
+def test_large_outputs_start_on_a_cache_line(pool) -> None:
+    # The batch streams whole 64-byte lines of eigenvectors straight from its registers only where the
+    # output's values start on a line: fresh and reused large outputs both do, and keep their values there
+    # (the sensitivities' gradient comes from the same pool).
+    d = generated_airplanes(N, seed=14)
+    for _ in range(2):
+        ev, v = phugoid.exact(**d)
+        g = phugoid.sensitivities(**d)
+        for a in (ev, v, g):
+            assert a.ctypes.data % 64 == 0
+        np.testing.assert_array_equal(v, phugoid.exact(**d, threads=1)[1])
+        del ev, v, g
+        gc.collect()

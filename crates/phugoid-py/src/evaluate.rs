@@ -21,8 +21,8 @@ pub(crate) enum ExactMode {
 
 /// The results of one batch call, per point.
 pub(crate) struct Batch {
-    pub ev: Vec<Complex64>,
-    pub vectors: Option<Vec<Complex64>>,
+    pub ev: pool::Buffer,
+    pub vectors: Option<pool::Buffer>,
     pub status: Vec<u8>,
 }
 
