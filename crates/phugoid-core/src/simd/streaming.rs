@@ -336,7 +336,10 @@ mod tests {
                         at += 48;
                     }
                     let expected = if !stream || on_lines { blocks } else { 0 };
-                    assert_eq!(placed, expected, "offset {offset}, lead {lead}, stream {stream}");
+                    assert_eq!(
+                        placed, expected,
+                        "offset {offset}, lead {lead}, stream {stream}"
+                    );
                     match w {
                         BlockWriter::Streamed(mut s) => {
                             s.push(&values[at..]);
