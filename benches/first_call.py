@@ -109,7 +109,9 @@ def run_child(n: int, threads: int, policy: str, populate: str) -> dict[str, flo
 
 def run_floor(n: int) -> dict[str, float]:
     """The operating system's cost of mapping a fresh output of ``n`` points, in a fresh process."""
-    out = subprocess.run([sys.executable, "-c", FLOOR.format(n=n)], check=True, capture_output=True, text=True)
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+    out = subprocess.run([sys.executable, "-c", FLOOR.format(n=n)], env=env, check=True, capture_output=True,
+                         text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
