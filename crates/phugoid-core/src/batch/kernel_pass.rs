@@ -80,14 +80,25 @@ fn lane(k: &KernelRoots<Lanes<LANES>>, l: usize) -> KernelRoots<f64> {
     }
 }
 
-/// The status code of a dominant root's imaginary part.
+/// The status code of a dominant root's imaginary part. Why a bitwise select of the two codes, not a
+/// branch: in a lane group's loop the compiler then forms the codes of all lanes with vector compares,
+/// where the branch is compiled lane by lane.
 #[inline(always)]
 fn root_status(im: f64) -> u8 {
-    if im == 0.0 {
-        Status::Real.code()
-    } else {
-        Status::Oscillatory.code()
-    }
+    let (real, oscillatory) = (Status::Real.code(), Status::Oscillatory.code());
+    let is_real = 0u8.wrapping_sub(u8::from(im == 0.0));
+    oscillatory ^ ((real ^ oscillatory) & is_real)
+}
+
+/// The state byte of a kernel reason: its [`Fallback`] code (`reason as u8`). The reason is always one of
+/// the codes, a small non-negative integer, so adding 2^52 puts it, exactly, in the low bits of the sum's
+/// significand. Why not `as u8`: that conversion saturates, which the compiler does lane by lane; the sum
+/// and the truncation vectorize.
+#[inline(always)]
+fn fallback_byte(reason: f64) -> u8 {
+    let byte = (reason + 4_503_599_627_370_496.0).to_bits() as u8;
+    debug_assert_eq!(byte, reason as u8, "a kernel reason is a fallback code");
+    byte
 }
 
 /// The kernel's roots of point `i` into the outputs, its [`Fallback`] code into `state`.
@@ -106,7 +117,7 @@ fn write_kernel(
     ph.re[i] = k.ph_re;
     ph.im[i] = k.ph_im;
     ph.status[i] = root_status(k.ph_im);
-    state[i] = k.reason as u8;
+    state[i] = fallback_byte(k.reason);
     if let Some(sp) = sp {
         // The dominant real root is the larger one.
         sp.re[i] = if k.sp_im == 0.0 {
@@ -152,12 +163,12 @@ fn write_group(
         let range = i0..i0 + LANES;
         ph.re[range.clone()].copy_from_slice(&k.ph_re.0);
         ph.im[range.clone()].copy_from_slice(&k.ph_im.0);
-        for (s, &im) in ph.status[range.clone()].iter_mut().zip(&k.ph_im.0) {
-            *s = root_status(im);
-        }
-        for (s, &r) in state[range].iter_mut().zip(&k.reason.0) {
-            *s = r as u8;
-        }
+        // Formed in local arrays, then stored: written lane by lane into the columns, the codes are
+        // computed lane by lane too (the compiler does not vectorize them across the stores).
+        let status: [u8; LANES] = std::array::from_fn(|l| root_status(k.ph_im.0[l]));
+        ph.status[range.clone()].copy_from_slice(&status);
+        let codes: [u8; LANES] = std::array::from_fn(|l| fallback_byte(k.reason.0[l]));
+        state[range].copy_from_slice(&codes);
     }
     if !Lanes::all(k.reason.le(Lanes::splat(0.0))) {
         for l in 0..LANES {
