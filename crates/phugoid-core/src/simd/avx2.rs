@@ -134,16 +134,19 @@ impl Real for F4 {
     }
     #[inline(always)]
     fn max(self, o: Self) -> Self {
-        // `f64::max`: a NaN operand gives the other one (vmaxpd gives the second operand).
+        // `f64::max` as the compiler forms it for `f64` and `Lanes`: `vmaxpd` with the operands swapped
+        // (it gives its second operand, `self`, when they are equal, as +-0 are, or one is NaN), and `o`
+        // where `self` is NaN.
         // SAFETY: AVX (module documentation).
-        let r = unsafe { _mm256_max_pd(self.0, o.0) };
-        Self::select(o.compare::<_CMP_UNORD_Q>(o), self, F4(r))
+        let r = unsafe { _mm256_max_pd(o.0, self.0) };
+        Self::select(self.compare::<_CMP_UNORD_Q>(self), o, F4(r))
     }
     #[inline(always)]
     fn min_of(self, o: Self) -> Self {
+        // `f64::min`, the same way (see `max` above).
         // SAFETY: AVX (module documentation).
-        let r = unsafe { _mm256_min_pd(self.0, o.0) };
-        Self::select(o.compare::<_CMP_UNORD_Q>(o), self, F4(r))
+        let r = unsafe { _mm256_min_pd(o.0, self.0) };
+        Self::select(self.compare::<_CMP_UNORD_Q>(self), o, F4(r))
     }
     #[inline(always)]
     fn lt(self, o: Self) -> M4 {

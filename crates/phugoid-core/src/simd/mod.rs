@@ -274,3 +274,80 @@ pub(crate) fn best_group<B: OverGroups>(body: B) -> B::Out {
     }
     best(Portable(body))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::RefCell;
+
+    /// `max` and `min_of` of every pair of `values` on the group `best_group` picks, lane by lane, as bits.
+    struct MaxMin<'a>(&'a [(f64, f64)]);
+
+    impl OverGroups for MaxMin<'_> {
+        type Out = Vec<[u64; 2]>;
+        #[inline(always)]
+        fn run<G: VectorGroup>(self) -> Self::Out {
+            let mut out = Vec::new();
+            for pairs in self.0.chunks_exact(G::POINTS) {
+                let a: Vec<f64> = pairs.iter().map(|p| p.0).collect();
+                let b: Vec<f64> = pairs.iter().map(|p| p.1).collect();
+                let (a, b) = (G::load(&a), G::load(&b));
+                let (max, min) = (RefCell::new(Vec::new()), RefCell::new(Vec::new()));
+                // `map` visits the lanes in order: a way to read them back.
+                a.max(b).map(|x| {
+                    max.borrow_mut().push(x.to_bits());
+                    x
+                });
+                a.min_of(b).map(|x| {
+                    min.borrow_mut().push(x.to_bits());
+                    x
+                });
+                out.extend(
+                    max.into_inner()
+                        .into_iter()
+                        .zip(min.into_inner())
+                        .map(|(x, n)| [x, n]),
+                );
+            }
+            out
+        }
+    }
+
+    /// Every instruction set's `max` and `min_of` are `f64::max` and `f64::min` bit for bit: zeros of
+    /// either sign in either order, NaN on either side or both, infinities, ordinary values.
+    #[test]
+    fn max_and_min_are_f64s_on_every_instruction_set() {
+        let specials = [
+            0.0,
+            -0.0,
+            1.5,
+            -2.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        let mut pairs: Vec<(f64, f64)> = specials
+            .iter()
+            .flat_map(|&a| specials.iter().map(move |&b| (a, b)))
+            .collect();
+        // A whole number of groups of every size.
+        while !pairs.len().is_multiple_of(8) {
+            pairs.push((1.0, 2.0));
+        }
+        let expected: Vec<[u64; 2]> = pairs
+            .iter()
+            .map(|&(a, b)| [a.max(b).to_bits(), a.min(b).to_bits()])
+            .collect();
+        for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
+            if !isa.available() {
+                continue;
+            }
+            let got = forced(isa, || best_group(MaxMin(&pairs)));
+            for (k, (g, e)) in got.iter().zip(&expected).enumerate() {
+                assert_eq!(g, e, "{isa:?}: max/min of {:?}", pairs[k]);
+            }
+            assert_eq!(got.len(), expected.len());
+        }
+    }
+}
