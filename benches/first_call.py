@@ -3,7 +3,7 @@
 
     python benches/first_call.py                         # 10^5, 10^6, 10^7 points, 3 fresh processes each
     python benches/first_call.py --sizes 1e6 --runs 5 --policies auto advise off
-    python benches/first_call.py --sizes 1e6 --runs 7 --policies auto --populate on off
+    python benches/first_call.py --sizes 1e6 --runs 7 --policies auto --populate on chunk off
 
 A fresh process's first call writes its outputs into memory the operating system has never mapped: every
 page faults once (and, with transparent huge pages advised, may wait for the kernel to compact memory into
@@ -12,9 +12,12 @@ page faults once (and, with transparent huge pages advised, may wait for the ker
 ``phugoid.exact(..., threads=T)`` once (the first call) and three more times (warm: the best of the three);
 the ratio first / warm is what a user of a one-shot script pays extra.
 
-``--populate on off`` sets ``PHUGOID_POPULATE`` in the children (``on``, the default: each chunk's part of a
-fresh output mapped in one ``MADV_POPULATE_WRITE`` just before the chunk writes it; ``off``: a page fault per
-page), interleaved with the policies.
+``--populate on chunk off`` sets ``PHUGOID_POPULATE`` in the children (``on``, the default: each chunk's part
+of a fresh output mapped in one ``MADV_POPULATE_WRITE`` just before the chunk writes it, and, in a serial call
+with a large fresh output on a machine with a second processor, by a helper thread from the last chunk
+backwards, whichever takes a chunk first; ``chunk``: each chunk mapping its own part only; ``off``: a page
+fault per page), interleaved with the policies. With the helper, a first call's CPU time exceeds its wall
+time: the mapping it overlaps is the helper's.
 
 The operating system's floor is printed beside them: a fresh process maps a fresh region of the call's
 output size (113 bytes per point: the eigenvalue, the eigenvector and the status) with the same
@@ -121,7 +124,7 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--policies", nargs="+", default=["auto", "advise", "off"])
-    ap.add_argument("--populate", nargs="+", default=["on"], choices=["on", "off"])
+    ap.add_argument("--populate", nargs="+", default=["on"], choices=["on", "chunk", "off"])
     args = ap.parse_args()
     print(f"THP enabled: {thp('enabled')}\nTHP defrag:  {thp('defrag')}")
     print(f"free memory in >= 2 MiB blocks at start: {free_huge_blocks_mib():.0f} MiB")

@@ -96,24 +96,33 @@ pub(crate) fn run_batch_into(
     // The core sees one chunk at a time: whether to stream (the vectors and the eigenvalues) is decided on
     // the whole output. Not into fresh pages: a chunk's fresh pages were just zeroed through the cache (by
     // `populate` or by their faults), and a streaming store would evict the lines it could have written.
+    // A chunk whose fresh pages a helper thread mapped ([`populate::ChunkPages`]) was zeroed elsewhere: it
+    // streams as mapped memory does.
     let fresh = dest.pages.contains(&Pages::Fresh);
-    let vector_stores = if VectorStores::Auto.streams(n) && !fresh {
-        VectorStores::Streaming
-    } else {
-        VectorStores::Cached
+    let large = VectorStores::Auto.streams(n);
+    let stores_for = |mapped_elsewhere: bool| {
+        if large && (!fresh || mapped_elsewhere) {
+            VectorStores::Streaming
+        } else {
+            VectorStores::Cached
+        }
     };
-    let [ev_pages, vec_pages] = dest.pages;
+    let pages = populate::ChunkPages::new(
+        &[
+            (dest.pages[0], Some(&*dest.ev), 1),
+            (dest.pages[1], dest.vectors.as_deref(), 6),
+        ],
+        parallel::CHUNK,
+        n,
+    );
     let chunk = |start: usize,
                  ev: &mut [Complex64],
-                 mut vector: Option<&mut [Complex64]>,
+                 vector: Option<&mut [Complex64]>,
                  st: &mut [u8]|
      -> Result<(), (usize, PyErr)> {
         let m = ev.len();
         let end = start + m;
-        populate::ahead_of_writing(ev_pages, ev);
-        if let Some(v) = vector.as_deref_mut() {
-            populate::ahead_of_writing(vec_pages, v);
-        }
+        let vector_stores = stores_for(pages.before_chunk(start / parallel::CHUNK));
         let sub = cols.range(start, end);
         let (mut re, mut im) = (vec![0.0; m], vec![0.0; m]);
         let out = ModeOutput {
@@ -195,7 +204,7 @@ pub(crate) fn run_batch_into(
         status: st,
         pages: _,
     } = dest;
-    let result = match vectors {
+    let result = pages.alongside(serial, || match vectors {
         Some(v) => parallel::for_chunks(ev, v, 6, st, serial, |start, ev, v, st| {
             chunk(start, ev, Some(v), st)
         }),
@@ -205,6 +214,6 @@ pub(crate) fn run_batch_into(
                 chunk(start, ev, None, st)
             })
         }
-    };
+    });
     result.map_err(|(_, e)| e)
 }
