@@ -96,16 +96,12 @@ pub(crate) fn run_batch_into(
     // The core sees one chunk at a time: whether to stream (the vectors and the eigenvalues) is decided on
     // the whole output. Not into fresh pages: a chunk's fresh pages were just zeroed through the cache (by
     // `populate` or by their faults), and a streaming store would evict the lines it could have written.
-    // A chunk whose fresh pages a helper thread mapped ([`populate::ChunkPages`]) was zeroed elsewhere: it
-    // streams as mapped memory does.
+    // (Chunks a helper thread mapped were zeroed on its processor; streaming into those was no faster.)
     let fresh = dest.pages.contains(&Pages::Fresh);
-    let large = VectorStores::Auto.streams(n);
-    let stores_for = |mapped_elsewhere: bool| {
-        if large && (!fresh || mapped_elsewhere) {
-            VectorStores::Streaming
-        } else {
-            VectorStores::Cached
-        }
+    let vector_stores = if VectorStores::Auto.streams(n) && !fresh {
+        VectorStores::Streaming
+    } else {
+        VectorStores::Cached
     };
     let pages = populate::ChunkPages::new(
         &[
@@ -122,7 +118,7 @@ pub(crate) fn run_batch_into(
      -> Result<(), (usize, PyErr)> {
         let m = ev.len();
         let end = start + m;
-        let vector_stores = stores_for(pages.before_chunk(start / parallel::CHUNK));
+        pages.before_chunk(start / parallel::CHUNK);
         let sub = cols.range(start, end);
         let (mut re, mut im) = (vec![0.0; m], vec![0.0; m]);
         let out = ModeOutput {

@@ -117,17 +117,11 @@ impl ChunkPages {
         }
     }
 
-    /// Map chunk `k`'s share unless a thread has taken it: called by the chunk before it writes. Whether the
-    /// helper took it: then its fresh pages were zeroed on the helper's processor, not through this
-    /// thread's cache, and streaming stores suit them as they suit mapped ones.
-    pub fn before_chunk(&self, k: usize) -> bool {
+    /// Map chunk `k`'s share unless a thread has taken it: called by the chunk before it writes.
+    pub fn before_chunk(&self, k: usize) {
         if self.take(k, Taker::Chunk) {
             self.map(k);
-            return false;
         }
-        self.taken
-            .get(k)
-            .is_some_and(|t| t.load(Ordering::Relaxed) == Taker::Helper as u8)
     }
 
     /// Take chunk `k`'s share for `who` if nobody has: whether `who` now maps it.
@@ -287,7 +281,7 @@ mod tests {
             CHUNK,
             CHUNK * CHUNKS,
         );
-        (0..CHUNKS).for_each(|k| assert!(!pages.before_chunk(k)));
+        (0..CHUNKS).for_each(|k| pages.before_chunk(k));
         let taken = takers(&pages);
         assert!(
             taken.iter().all(|&t| t == Taker::Chunk as u8),
@@ -303,8 +297,7 @@ mod tests {
         );
         pages.alongside(true, || {
             for k in 0..CHUNKS {
-                let elsewhere = pages.before_chunk(k);
-                assert_eq!(elsewhere, takers(&pages)[k] == Taker::Helper as u8);
+                pages.before_chunk(k);
                 std::thread::sleep(std::time::Duration::from_micros(200));
             }
         });
@@ -340,17 +333,13 @@ mod tests {
             CHUNK,
             CHUNK * CHUNKS,
         );
-        pages.alongside(true, || {
-            (0..CHUNKS).for_each(|k| assert!(!pages.before_chunk(k)))
-        });
+        pages.alongside(true, || (0..CHUNKS).for_each(|k| pages.before_chunk(k)));
         assert!(buf.resident().iter().all(|&r| !r));
         // Below the helper's threshold, each chunk maps its own share (the helper would not pay).
         let small = CHUNK * 8;
         let buf = Fresh::new(small * 8);
         let pages = ChunkPages::new(&[(Pages::Fresh, Some(buf.values()), 1)], CHUNK, small);
-        pages.alongside(true, || {
-            (0..8).for_each(|k| assert!(!pages.before_chunk(k)))
-        });
+        pages.alongside(true, || (0..8).for_each(|k| pages.before_chunk(k)));
         if setting() != Populate::Off {
             assert!(takers(&pages).iter().all(|&t| t == Taker::Chunk as u8));
             assert!(buf.resident().iter().all(|&r| r));
@@ -370,10 +359,10 @@ mod tests {
             values_per_chunk,
             PAGE,
         );
-        assert!(!pages.before_chunk(0));
+        pages.before_chunk(0);
         // Chunk 0 is bytes [0, 1.5 pages): page 0 only.
         assert_eq!(buf.resident()[..3], [true, false, false]);
-        assert!(!pages.before_chunk(1));
+        pages.before_chunk(1);
         // Chunk 1 is [1.5, 3) pages: page 2; page 1 is shared and left to fault.
         assert_eq!(buf.resident()[..4], [true, false, true, false]);
     }
