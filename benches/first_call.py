@@ -14,8 +14,8 @@ the ratio first / warm is what a user of a one-shot script pays extra.
 
 ``--populate on chunk off`` sets ``PHUGOID_POPULATE`` in the children (``on``, the default: each chunk's part
 of a fresh output mapped in one ``MADV_POPULATE_WRITE`` just before the chunk writes it, and, in a serial call
-with a large fresh output on a machine with a second processor, by a helper thread from the last chunk
-backwards, whichever takes a chunk first; ``chunk``: each chunk mapping its own part only; ``off``: a page
+with a large fresh output on a machine with a second processor, by a helper thread ahead of the computing
+one, whichever takes a chunk first; ``chunk``: each chunk mapping its own part only; ``off``: a page
 fault per page), interleaved with the policies. With the helper, a first call's CPU time exceeds its wall
 time: the mapping it overlaps is the helper's.
 

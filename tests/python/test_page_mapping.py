@@ -1,6 +1,6 @@
 """Fresh outputs mapped ahead of the chunks that write them (``PHUGOID_POPULATE``): every way of mapping gives
 the same results and the same first error, in fresh processes (where the outputs are fresh memory), serial
-(where a helper thread maps pages from the last chunk backwards) and on two threads."""
+(where a helper thread maps chunks ahead of the computing one) and on two threads."""
 
 from __future__ import annotations
 

@@ -9,10 +9,13 @@
 //!
 //! Even in one call per chunk, mapping costs about as much as computing the chunk (the kernel's work per
 //! page: allocating, zeroing, accounting it; in a virtual machine, the host backing it too). So a serial
-//! call with a large fresh output, on a machine with a second processor, maps from its last chunk backwards
-//! on a helper thread while the calling thread computes from the first chunk, each chunk mapped by
-//! whichever thread takes it first ([`ChunkPages::alongside`]): the call then costs about the larger of the
-//! two, not their sum. The helper only maps memory; every value is computed by the calling thread.
+//! call with a large fresh output, on a machine with a second processor, has a helper thread map chunks
+//! ahead of the calling thread, which computes them in order, each chunk mapped by whichever thread takes
+//! it first ([`ChunkPages::alongside`]). Why ahead, in order, and not from the last chunk backwards: the
+//! helper is then busy until the end (where mapping is the slower of the two, the calling thread catches up
+//! and maps every few chunks itself), so the call costs about half the sum of computing and mapping; from
+//! the back, the helper stops where the two meet, and the calling thread computes the rest alone. The
+//! helper only maps memory; every value is computed by the calling thread.
 //!
 //! Advice only: where the kernel does not know it (older kernels, other systems) the writes fault as
 //! before, and the contents never change (populating maps zero pages, or keeps a page already mapped).
@@ -137,10 +140,11 @@ impl ChunkPages {
         })
     }
 
-    /// Run `compute` (the call's chunks, calling [`before_chunk`](Self::before_chunk)) with a helper
-    /// thread mapping chunks from the last backwards when the call is `serial`, its fresh output large and
-    /// a second processor present (else the chunks map their own). The helper stops where it meets a chunk
-    /// taken already, or when `compute` returns, and is joined before this returns.
+    /// Run `compute` (the call's chunks in order, each calling [`before_chunk`](Self::before_chunk)) with a
+    /// helper thread mapping the chunks after the first, in order, those `compute` has not taken yet, when
+    /// the call is `serial`, its fresh output large and a second processor present (else the chunks map
+    /// their own). The helper stops at the last chunk, or when `compute` returns, and is joined before this
+    /// returns.
     pub fn alongside<R: Send>(&self, serial: bool, compute: impl FnOnce() -> R + Send) -> R {
         let fresh: usize = self.regions.iter().map(|r| r.bytes).sum();
         let helped = serial
@@ -154,11 +158,14 @@ impl ChunkPages {
             let helper = std::thread::Builder::new()
                 .name("phugoid-pages".into())
                 .spawn_scoped(scope, || {
-                    for k in (0..self.taken.len()).rev() {
-                        if self.done.load(Ordering::Relaxed) || !self.take(k, Taker::Helper) {
+                    // (The first chunk is the calling thread's: it needs it at once.)
+                    for k in 1..self.taken.len() {
+                        if self.done.load(Ordering::Relaxed) {
                             break;
                         }
-                        self.map(k);
+                        if self.take(k, Taker::Helper) {
+                            self.map(k);
+                        }
                     }
                 });
             let result = compute();
@@ -271,7 +278,7 @@ mod tests {
     }
 
     #[test]
-    fn every_chunk_is_mapped_once_by_the_chunk_or_from_the_back_by_the_helper() {
+    fn every_chunk_is_mapped_once_by_the_chunk_or_ahead_of_it_by_the_helper() {
         if setting() != Populate::Helped {
             return;
         }
@@ -309,17 +316,9 @@ mod tests {
         } else {
             assert_eq!(helped, 0);
         }
-        // The chunk took a prefix, the helper the rest: they met once.
-        let first_helped = taken
-            .iter()
-            .position(|&t| t == Taker::Helper as u8)
-            .unwrap_or(CHUNKS);
-        assert!(taken[..first_helped]
-            .iter()
-            .all(|&t| t == Taker::Chunk as u8));
-        assert!(taken[first_helped..]
-            .iter()
-            .all(|&t| t == Taker::Helper as u8));
+        // The first chunk is the calling thread's; every chunk was taken by one of the two.
+        assert_eq!(taken[0], Taker::Chunk as u8);
+        assert!(taken.iter().all(|&t| t != Taker::Nobody as u8));
         // Every page is mapped, and still zero.
         assert!(buf.resident().iter().all(|&r| r));
         assert!(buf.values().iter().all(|&v| v == 0));
