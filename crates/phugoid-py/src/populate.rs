@@ -34,7 +34,8 @@ pub enum Pages {
     Fresh,
 }
 
-/// Below this many fresh bytes a helper thread costs more to start than it saves (a few hundred pages).
+/// Fresh outputs below this (2048 pages, a few milliseconds of mapping) are left to their chunks, so that a
+/// small call never starts a thread.
 const MIN_HELPED_BYTES: usize = 8 << 20;
 
 const PAGE: usize = 4096;
