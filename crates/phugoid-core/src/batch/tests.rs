@@ -410,3 +410,90 @@ fn approximation_lanes_are_the_scalar_estimates_bit_for_bit() {
         assert!(isas.contains(&Isa::Avx2));
     }
 }
+
+/// The oscillatory roots under every instruction set are the rule applied point by point (and so the
+/// baseline's bits): `[re, im]` exactly where the status byte is `Status::Oscillatory`'s code, the bits of
+/// `f64::NAN` elsewhere, for every byte a status can hold and values with special bits (signed zeros,
+/// infinities, NaNs with payloads and signs), lengths around the block and beyond, cached and streamed, at
+/// every 8-byte offset of the output against a cache line; nothing outside the output is written.
+#[test]
+fn oscillatory_roots_of_every_instruction_set_are_the_rule_bit_for_bit() {
+    let specials = [
+        0.0,
+        -0.0,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::from_bits(0x7ff0_0000_0000_0001),
+        f64::from_bits(0xfff8_0000_0000_0abc),
+        f64::MIN_POSITIVE / 2.0,
+        -1.25,
+    ];
+    let isas: Vec<Isa> = [Isa::Baseline, Isa::Avx2, Isa::Avx512]
+        .into_iter()
+        .filter(|isa| isa.available())
+        .collect();
+    let sentinel = f64::from_bits(0x5555_5555_5555_5555);
+    let mut compared = 0;
+    for n in [0, 1, 7, 8, 9, 15, 16, 17, 31, 100, 517] {
+        // Every third point oscillatory (each lane of a block in turn), the others every byte in a
+        // scrambled order: blocks mix both.
+        let status: Vec<u8> = (0..n)
+            .map(|i| match i % 3 {
+                0 => Status::Oscillatory.code(),
+                _ => (i * 167 % 256) as u8,
+            })
+            .collect();
+        let re: Vec<f64> = (0..n)
+            .map(|i| match i % 5 {
+                0 => specials[(i / 5) % specials.len()],
+                _ => 1e-3 * i as f64 - 0.2,
+            })
+            .collect();
+        let im: Vec<f64> = (0..n)
+            .map(|i| match i % 3 {
+                0 => specials[(i / 3 + 3) % specials.len()],
+                _ => 0.5 / (i as f64 + 1.0),
+            })
+            .collect();
+        let expected: Vec<u64> = (0..n)
+            .flat_map(|i| match status[i] == Status::Oscillatory.code() {
+                true => [re[i].to_bits(), im[i].to_bits()],
+                false => [f64::NAN.to_bits(); 2],
+            })
+            .collect();
+        for stores in [VectorStores::Cached, VectorStores::Streaming] {
+            let mut baseline = None;
+            for &isa in &isas {
+                for offset in 0..8 {
+                    let mut backing = vec![sentinel; 2 * n + 16];
+                    let flat = &mut backing[offset..offset + 2 * n];
+                    let dst: &mut [Complex64] = bytemuck::cast_slice_mut(flat);
+                    simd::forced(isa, || oscillatory_roots(&re, &im, &status, dst, stores))
+                        .unwrap();
+                    let bits: Vec<u64> = backing.iter().map(|x| x.to_bits()).collect();
+                    let case = format!("{isa:?}, {stores:?}, n {n}, offset {offset}");
+                    for (k, &b) in bits.iter().enumerate() {
+                        let want = match k.checked_sub(offset) {
+                            Some(j) if j < 2 * n => expected[j],
+                            _ => sentinel.to_bits(),
+                        };
+                        assert_eq!(b, want, "{case}: word {k}");
+                    }
+                    let written = bits[offset..offset + 2 * n].to_vec();
+                    assert_eq!(baseline.get_or_insert(written.clone()), &written, "{case}");
+                    compared += 1;
+                }
+            }
+        }
+        // Every status code, and bytes that are none, arise once the set is large.
+        if n >= 500 {
+            for code in 0..=255u8 {
+                assert!(status.contains(&code), "status byte {code}");
+            }
+        }
+    }
+    assert_eq!(compared, 11 * 2 * isas.len() * 8);
+    if cfg!(target_arch = "x86_64") {
+        assert!(isas.contains(&Isa::Avx2));
+    }
+}

@@ -10,10 +10,12 @@
 //! # Safety
 //! `F4`'s operations execute AVX instructions, so an `F4` must exist only on a processor that has them.
 //! That holds by construction: `F4` is private to this module, the only code that makes one is the body
-//! [`Avx2::run`] runs, which takes an [`Avx2`] token, and the only way to get a token is [`Avx2::detect`],
-//! which checks the processor (AVX2 implies AVX). The methods are `#[inline(always)]`, so that they are
-//! compiled into `run`'s `#[target_feature(enable = "avx2")]` function.
+//! [`Avx2::run`] runs and [`Avx2::select_pairs`], which take an [`Avx2`] token, and the only way to get a
+//! token is [`Avx2::detect`], which checks the processor (AVX2 implies AVX). The methods are
+//! `#[inline(always)]`, so that they are compiled into those `#[target_feature(enable = "avx2")]`
+//! functions.
 
+use super::pairs::BLOCK;
 use super::streaming::Place;
 use super::{BlockWriter, OverGroups, Real, VectorGroup};
 use std::arch::x86_64::*;
@@ -38,6 +40,27 @@ impl Avx2 {
         }
         // SAFETY: the token exists, so the processor has AVX2.
         unsafe { avx2(body) }
+    }
+
+    /// [`super::select_pairs`] over whole blocks of [`BLOCK`] points (a remainder is left untouched),
+    /// compiled with AVX2: per four points the status bytes compared into a lane mask, the two columns
+    /// blended with NaN and interleaved in registers, and stored from there as the writer says (streamed
+    /// where it gives a whole line), where the compiler, given the bit selects, moves single values.
+    pub(super) fn select_pairs(
+        self,
+        re: &[f64],
+        im: &[f64],
+        status: &[u8],
+        code: u8,
+        flat: &mut [f64],
+        stream: bool,
+    ) {
+        #[target_feature(enable = "avx2")]
+        fn avx2(re: &[f64], im: &[f64], status: &[u8], code: u8, flat: &mut [f64], stream: bool) {
+            select_blocks(re, im, status, code, flat, stream)
+        }
+        // SAFETY: the token exists, so the processor has AVX2.
+        unsafe { avx2(re, im, status, code, flat, stream) }
     }
 }
 
@@ -218,6 +241,101 @@ fn point_major(z: &[F4; 12], out: &mut [f64; 48], stream: bool) {
                 } else {
                     _mm256_storeu_pd(at, v);
                 }
+            }
+        }
+    }
+}
+
+impl M4 {
+    /// Lane `l` true where `bytes[l] == code`.
+    #[inline(always)]
+    fn bytes_equal(bytes: [u8; 4], code: u8) -> M4 {
+        // SAFETY: AVX2 (module documentation; the sign extension of bytes is an AVX2 instruction, and
+        // `M4`s are made only in code compiled with it). Equal bytes compare to all ones, which sign
+        // extend to all 64 bits of their lane.
+        unsafe {
+            let b = _mm_cvtsi32_si128(i32::from_le_bytes(bytes));
+            let eq = _mm_cmpeq_epi8(b, _mm_set1_epi8(code as i8));
+            M4(_mm256_castsi256_pd(_mm256_cvtepi8_epi64(eq)))
+        }
+    }
+}
+
+/// `[re, im]` of four points interleaved: points 0 and 1 in the first register, 2 and 3 in the second.
+#[inline(always)]
+fn interleaved(re: F4, im: F4) -> [__m256d; 2] {
+    // SAFETY: AVX (module documentation).
+    unsafe {
+        // [re0, im0, re2, im2] and [re1, im1, re3, im3]; then their low and their high halves joined.
+        let (even, odd) = (
+            _mm256_unpacklo_pd(re.0, im.0),
+            _mm256_unpackhi_pd(re.0, im.0),
+        );
+        [
+            _mm256_permute2f128_pd::<0x20>(even, odd),
+            _mm256_permute2f128_pd::<0x31>(even, odd),
+        ]
+    }
+}
+
+/// `[re, im]` of four points where their status byte is `code`, `nan` elsewhere, interleaved
+/// ([`interleaved`]). Panics if a slice is shorter than four.
+#[inline(always)]
+fn selected_pairs(re: &[f64], im: &[f64], status: &[u8], code: u8, nan: F4) -> [__m256d; 2] {
+    let s = &status[..4];
+    let keep = M4::bytes_equal([s[0], s[1], s[2], s[3]], code);
+    interleaved(
+        F4::select(keep, F4::load(re), nan),
+        F4::select(keep, F4::load(im), nan),
+    )
+}
+
+/// The body of [`Avx2::select_pairs`]: blocks of [`BLOCK`] points, each two cache lines of `flat`, where
+/// a block's values are stored straight from the registers (non-temporal where the writer gives a
+/// streamed line), or through the stack where it gives no place (a streamed output's ragged head).
+#[inline(always)]
+fn select_blocks(re: &[f64], im: &[f64], status: &[u8], code: u8, flat: &mut [f64], stream: bool) {
+    const { assert!(BLOCK == 8) };
+    let mut written = BlockWriter::new(flat, stream);
+    let nan = F4::splat(f64::NAN);
+    let blocks = re
+        .chunks_exact(BLOCK)
+        .zip(im.chunks_exact(BLOCK))
+        .zip(status.chunks_exact(BLOCK));
+    for ((re, im), status) in blocks {
+        // (Not a closure per half: a closure is not compiled with the target features of the function
+        // it is in.)
+        let [a, b] = selected_pairs(&re[..4], &im[..4], &status[..4], code, nan);
+        let [c, d] = selected_pairs(&re[4..], &im[4..], &status[4..], code, nan);
+        let lines = [a, b, c, d];
+        match written.place::<16>() {
+            Some(Place::Cached(place)) => store(&lines, place, false),
+            Some(Place::Streamed(place)) => store(&lines, place, true),
+            None => {
+                let mut block = [0.0; 16];
+                store(&lines, &mut block, false);
+                written.push_block(&block);
+            }
+        }
+    }
+    written.finish();
+}
+
+/// `v[k]` into `out[4 k..4 k + 4]`, with non-temporal stores where `stream` (`out` then starts a 64-byte
+/// aligned line).
+#[inline(always)]
+fn store(v: &[__m256d; 4], out: &mut [f64; 16], stream: bool) {
+    debug_assert!(!stream || (out.as_ptr() as usize).is_multiple_of(64));
+    for (k, &v) in v.iter().enumerate() {
+        // SAFETY: AVX (module documentation); each store writes 4 values at `4 k`, k < 4, of `out`; with
+        // `stream`, `out` is 64-byte aligned (a `Place::Streamed`), so each store is at a 32-byte boundary,
+        // as vmovntpd requires.
+        unsafe {
+            let at = out.as_mut_ptr().add(4 * k);
+            if stream {
+                _mm256_stream_pd(at, v);
+            } else {
+                _mm256_storeu_pd(at, v);
             }
         }
     }

@@ -11,6 +11,8 @@
 //!   made only there, after the processor check (an `avx512::Avx512` or `avx2::Avx2` token that only
 //!   `is_x86_feature_detected!` gives): a safe caller cannot make one on a processor without the
 //!   instruction set.
+//! - [`select_pairs`]: two columns interleaved where a byte column holds a code, NaN elsewhere (the batch's
+//!   oscillatory roots), in explicit AVX registers where the processor has AVX2.
 //! - [`LineStream`] / [`BlockWriter`]: whole cache lines written with non-temporal stores.
 //!
 //! The kernels use only IEEE add, mul, div and sqrt and bitwise selects (no fused multiply-add), so every
@@ -25,10 +27,12 @@ mod avx2;
 mod avx512;
 mod complex;
 mod lanes;
+mod pairs;
 mod streaming;
 
 pub(crate) use complex::Complex;
 pub(crate) use lanes::{LaneMask, Lanes};
+pub(crate) use pairs::select_pairs;
 pub(crate) use streaming::BlockWriter;
 
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
