@@ -5,6 +5,7 @@
 use crate::form::Form;
 use crate::inputs::Inputs;
 use crate::populate::{self, Pages};
+use crate::scratch::Scratch;
 use crate::{huge_pages, parallel, pool};
 use phugoid_core::batch::{self, BatchOptions, ModeOutput, VectorStores};
 use phugoid_core::units::{Meters, MetersPerSecond};
@@ -120,10 +121,12 @@ pub(crate) fn run_batch_into(
         let end = start + m;
         pages.before_chunk(start / parallel::CHUNK);
         let sub = cols.range(start, end);
-        let (mut re, mut im) = (vec![0.0; m], vec![0.0; m]);
+        // Kept by the thread from chunk to chunk, not zeroed: the core writes every point's root.
+        let mut roots = Scratch::<2>::take(m);
+        let [re, im] = roots.slices();
         let out = ModeOutput {
-            re: &mut re,
-            im: &mut im,
+            re: &mut *re,
+            im: &mut *im,
             status: st,
             vector,
         };
@@ -136,10 +139,12 @@ pub(crate) fn run_batch_into(
         };
         let done = match (method, mode) {
             (Method::Exact, ExactMode::ShortPeriod) => {
-                let (mut pr, mut pi, mut ps) = (vec![0.0; m], vec![0.0; m], vec![0u8; m]);
+                let mut phugoid = Scratch::<2>::take(m);
+                let [pr, pi] = phugoid.slices();
+                let mut ps = vec![0u8; m];
                 let ph = ModeOutput {
-                    re: &mut pr,
-                    im: &mut pi,
+                    re: pr,
+                    im: pi,
                     status: &mut ps,
                     vector: None,
                 };
@@ -190,7 +195,7 @@ pub(crate) fn run_batch_into(
                 }
             }
         }
-        batch::oscillatory_roots(&re, &im, st, ev, vector_stores)
+        batch::oscillatory_roots(re, im, st, ev, vector_stores)
             .map_err(|e| (start, PyValueError::new_err(e.to_string())))?;
         Ok(())
     };

@@ -14,7 +14,8 @@
 //! The files: [`convert`] (numpy in and out), [`inputs`] (broadcasting), [`form`] (which inputs make a case,
 //! by the core's key list), [`evaluate`] (one batch call, chunk by chunk), [`out`] (the caller's `out=`
 //! arrays), [`arrays`] (the array entry points), [`scalar`] (one airplane), [`sensitivity`] (exact sensitivities over arrays), [`response`] (its time response), [`sweep`], [`analysis`] (core
-//! results as Python data), [`parallel`] and [`pool`] (threads and output buffers); this file registers them.
+//! results as Python data), [`parallel`], [`pool`] and [`scratch`] (threads, output buffers, a chunk's
+//! roots buffers); this file registers them.
 //!
 //! Python-facing documentation (units, equation numbers) lives in `python/phugoid/__init__.py` and
 //! `_phugoid.pyi`; these functions are private to the package.
@@ -34,6 +35,7 @@ mod populate;
 mod report;
 mod response;
 mod scalar;
+mod scratch;
 mod sensitivity;
 mod sweep;
 
