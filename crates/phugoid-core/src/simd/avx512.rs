@@ -140,16 +140,15 @@ impl Real for F8 {
     }
     #[inline(always)]
     fn max(self, o: Self) -> Self {
-        // `f64::max` as the compiler forms it for `f64` and `Lanes`: `vmaxpd` with the operands swapped
-        // (it gives its second operand, `self`, when they are equal, as +-0 are, or one is NaN), and `o`
-        // where `self` is NaN.
+        // [`super::max_of`]: `vmaxpd` with the operands swapped (it gives its second operand, `self`, unless
+        // `o` is greater: also when they are equal, as +-0 are, or one is NaN), and `o` where `self` is NaN.
         // SAFETY: AVX-512F (module documentation).
         let r = unsafe { _mm512_max_pd(o.0, self.0) };
         Self::select(self.compare::<_CMP_UNORD_Q>(self), o, F8(r))
     }
     #[inline(always)]
     fn min_of(self, o: Self) -> Self {
-        // `f64::min`, the same way (see `max` above).
+        // [`super::min_of`], the same way (see `max` above).
         // SAFETY: AVX-512F (module documentation).
         let r = unsafe { _mm512_min_pd(o.0, self.0) };
         Self::select(self.compare::<_CMP_UNORD_Q>(self), o, F8(r))

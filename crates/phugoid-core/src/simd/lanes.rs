@@ -80,7 +80,7 @@ impl<const L: usize> Real for Lanes<L> {
     fn max(self, o: Self) -> Self {
         let mut r = self.0;
         for i in 0..L {
-            r[i] = self.0[i].max(o.0[i]);
+            r[i] = super::max_of(self.0[i], o.0[i]);
         }
         Lanes(r)
     }
@@ -88,7 +88,7 @@ impl<const L: usize> Real for Lanes<L> {
     fn min_of(self, o: Self) -> Self {
         let mut r = self.0;
         for i in 0..L {
-            r[i] = self.0[i].min(o.0[i]);
+            r[i] = super::min_of(self.0[i], o.0[i]);
         }
         Lanes(r)
     }

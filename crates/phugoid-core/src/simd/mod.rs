@@ -37,6 +37,29 @@ pub(crate) use streaming::BlockWriter;
 
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
+/// The larger of `a` and `b`: `a` unless `b` is greater or `a` is NaN. This is `f64::max` wherever that is
+/// specified; for two zeros of opposite sign, which `f64::max` may give either of (the compiler chooses, and
+/// chose differently for `f64` and for lanes in a release build), it is `a`. Every [`Real`] implements this
+/// rule, so that a kernel gives the same bits on each.
+#[inline(always)]
+pub(crate) fn max_of(a: f64, b: f64) -> f64 {
+    if b > a || a.is_nan() {
+        b
+    } else {
+        a
+    }
+}
+
+/// The smaller of `a` and `b`, the rule of [`max_of`]: `a` unless `b` is smaller or `a` is NaN.
+#[inline(always)]
+pub(crate) fn min_of(a: f64, b: f64) -> f64 {
+    if b < a || a.is_nan() {
+        b
+    } else {
+        a
+    }
+}
+
 /// Arithmetic the kernels are written in: `f64` for one airplane, [`Lanes`] or an explicit register type
 /// for several at once (the same code; independent airplanes in lanes give the processor independent work
 /// and the compiler SIMD). Every operation is an IEEE operation on each lane (add, sub, mul, div, sqrt,
@@ -56,7 +79,9 @@ pub(crate) trait Real:
     fn splat(x: f64) -> Self;
     fn sqrt(self) -> Self;
     fn abs(self) -> Self;
+    /// [`max_of`] lane by lane.
     fn max(self, other: Self) -> Self;
+    /// [`min_of`] lane by lane.
     fn min_of(self, other: Self) -> Self;
     fn lt(self, other: Self) -> Self::Mask;
     fn le(self, other: Self) -> Self::Mask;
@@ -85,11 +110,11 @@ impl Real for f64 {
     }
     #[inline(always)]
     fn max(self, other: Self) -> Self {
-        f64::max(self, other)
+        max_of(self, other)
     }
     #[inline(always)]
     fn min_of(self, other: Self) -> Self {
-        f64::min(self, other)
+        min_of(self, other)
     }
     #[inline(always)]
     fn lt(self, other: Self) -> bool {
@@ -317,10 +342,12 @@ mod tests {
         }
     }
 
-    /// Every instruction set's `max` and `min_of` are `f64::max` and `f64::min` bit for bit: zeros of
-    /// either sign in either order, NaN on either side or both, infinities, ordinary values.
+    /// Every instruction set's `max` and `min_of` follow [`max_of`] and [`min_of`] bit for bit (zeros of
+    /// either sign in either order, NaN on either side or both, infinities, ordinary values), as do `f64`'s
+    /// and the kernel's wider [`Lanes`]; and the rule is `f64::max` / `f64::min` wherever those are
+    /// specified.
     #[test]
-    fn max_and_min_are_f64s_on_every_instruction_set() {
+    fn max_and_min_follow_one_rule_on_every_instruction_set() {
         let specials = [
             0.0,
             -0.0,
@@ -336,13 +363,46 @@ mod tests {
             .flat_map(|&a| specials.iter().map(move |&b| (a, b)))
             .collect();
         // A whole number of groups of every size.
-        while !pairs.len().is_multiple_of(8) {
+        while !pairs.len().is_multiple_of(16) {
             pairs.push((1.0, 2.0));
         }
         let expected: Vec<[u64; 2]> = pairs
             .iter()
-            .map(|&(a, b)| [a.max(b).to_bits(), a.min(b).to_bits()])
+            .map(|&(a, b)| [max_of(a, b).to_bits(), min_of(a, b).to_bits()])
             .collect();
+        // The rule against `f64::max`/`f64::min`: equal except for two zeros of opposite sign (either may
+        // be given) and NaNs (a NaN either way, of either sign and payload).
+        for &(a, b) in &pairs {
+            let zeros = a == 0.0 && b == 0.0;
+            for (rule, std) in [(max_of(a, b), a.max(b)), (min_of(a, b), a.min(b))] {
+                if rule.is_nan() || std.is_nan() {
+                    assert_eq!(rule.is_nan(), std.is_nan(), "({a}, {b})");
+                } else if !zeros {
+                    assert_eq!(rule.to_bits(), std.to_bits(), "({a}, {b})");
+                }
+            }
+            // For zeros the rule gives the first operand.
+            if zeros {
+                assert_eq!(max_of(a, b).to_bits(), a.to_bits());
+                assert_eq!(min_of(a, b).to_bits(), a.to_bits());
+            }
+        }
+        // `f64` as a `Real`, and the kernel's 16 lanes.
+        let scalar: Vec<[u64; 2]> = pairs
+            .iter()
+            .map(|&(a, b)| [Real::max(a, b).to_bits(), Real::min_of(a, b).to_bits()])
+            .collect();
+        assert_eq!(scalar, expected);
+        let wide: Vec<[u64; 2]> = pairs
+            .chunks_exact(16)
+            .flat_map(|p| {
+                let a = Lanes::<16>(std::array::from_fn(|l| p[l].0));
+                let b = Lanes::<16>(std::array::from_fn(|l| p[l].1));
+                let (max, min) = (a.max(b), a.min_of(b));
+                (0..16).map(move |l| [max.0[l].to_bits(), min.0[l].to_bits()])
+            })
+            .collect();
+        assert_eq!(wide, expected);
         for isa in [Isa::Baseline, Isa::Avx2, Isa::Avx512] {
             if !isa.available() {
                 continue;
