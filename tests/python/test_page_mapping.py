@@ -1,6 +1,7 @@
 """Fresh outputs mapped ahead of the chunks that write them (``PHUGOID_POPULATE``): every way of mapping gives
 the same results and the same first error, in fresh processes (where the outputs are fresh memory), serial
-(where a helper thread maps chunks ahead of the computing one) and on two threads."""
+(where a helper thread maps chunks ahead of the computing one) and on two threads, into new arrays and into
+new ``out=`` arrays."""
 
 from __future__ import annotations
 
@@ -32,6 +33,11 @@ CHILD = textwrap.dedent(
             out[f"vectors_{{mode}}_{{threads}}"] = vectors
             del ev, vectors
             phugoid.buffer_pool(0)
+    # Into new out= arrays (fresh memory, which the binding maps chunk by chunk where it is not yet).
+    for threads in (1, 2):
+        out_arrays = (np.empty({n}, complex), np.empty(({n}, 6), complex), np.empty({n}, np.uint8))
+        phugoid.exact(**d, threads=threads, out=out_arrays)
+        out[f"out_ev_{{threads}}"], out[f"out_vectors_{{threads}}"] = out_arrays[0], out_arrays[1]
     # A bad point near the end: the first error names it, whoever mapped its pages.
     bad = dict(d)
     bad["rg"] = d["rg"].copy()
@@ -66,3 +72,9 @@ def test_every_way_of_mapping_gives_the_same_bits(populate: str, tmp_path: Path)
         else:
             assert value == other[key], key
     assert str(helped["error"]).startswith(f"rg[{N - 3}] = -1"), helped["error"]
+    # out= gets what the returned arrays hold.
+    for threads in (1, 2):
+        for part in ("ev", "vectors"):
+            assert np.array_equal(
+                helped[f"out_{part}_{threads}"].view(np.uint64), helped[f"{part}_phugoid_{threads}"].view(np.uint64)
+            )

@@ -69,8 +69,9 @@ impl BorrowedOut<'_> {
             ev: self.ev.as_slice_mut().map_err(|_| not_c(0))?,
             vectors: Some(self.vectors.as_slice_mut().map_err(|_| not_c(1))?),
             status: self.status.as_slice_mut().map_err(|_| not_c(2))?,
-            // A caller's array: most often one reused call after call, so mapped already.
-            pages: [Pages::Mapped; 2],
+            // A caller's array: reused call after call (mapped already), or just made by `numpy.empty`
+            // (fresh): each chunk finds out.
+            pages: [Pages::Unknown; 2],
         };
         Ok((shapes, dest))
     }

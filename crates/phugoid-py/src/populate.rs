@@ -5,7 +5,8 @@
 //! maps a whole range in one call, the same work without a trap per page. Given for each chunk's part of
 //! the output right before the chunk is computed, the freshly zeroed pages are still in cache when the
 //! chunk writes them (populating the whole buffer up front would zero it all through memory first, then
-//! write it again). Only for buffers that are fresh: the pool's recycled buffers are mapped already.
+//! write it again). Only for buffers that are fresh: the pool's recycled buffers are mapped already, and a
+//! caller's `out=` array is mapped where a chunk finds its first page not resident yet (`mincore`).
 //!
 //! Even in one call per chunk, mapping costs about as much as computing the chunk (the kernel's work per
 //! page: allocating, zeroing, accounting it; in a virtual machine, the host backing it too). So a serial
@@ -27,11 +28,13 @@
 use std::sync::atomic::{AtomicBool, AtomicU8, Ordering};
 use std::sync::OnceLock;
 
-/// Whether an output's pages are already mapped (a recycled buffer, a caller's array) or fresh.
+/// Whether an output's pages are already mapped (a recycled buffer), fresh, or either (a caller's array:
+/// reused call after call, or just made by `numpy.empty`), which each chunk then finds out for its own part.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Pages {
     Mapped,
     Fresh,
+    Unknown,
 }
 
 /// Fresh outputs below this (2048 pages, a few milliseconds of mapping) are left to their chunks, so that a
@@ -75,6 +78,9 @@ struct Region {
     start: usize,
     bytes: usize,
     bytes_per_chunk: usize,
+    /// Fresh for certain; else ([`Pages::Unknown`]) a chunk's part is mapped only where its first whole
+    /// page is not resident yet.
+    known_fresh: bool,
 }
 
 /// The fresh outputs of one call, chunk by chunk: a chunk's share is the pages wholly inside its part of
@@ -98,10 +104,11 @@ impl ChunkPages {
             outputs
                 .iter()
                 .filter_map(|&(pages, buf, per_point)| match (pages, buf) {
-                    (Pages::Fresh, Some(buf)) => Some(Region {
+                    (Pages::Fresh | Pages::Unknown, Some(buf)) => Some(Region {
                         start: buf.as_ptr() as usize,
                         bytes: std::mem::size_of_val(buf),
                         bytes_per_chunk: chunk * per_point * std::mem::size_of::<T>(),
+                        known_fresh: pages == Pages::Fresh,
                     }),
                     _ => None,
                 })
@@ -187,10 +194,31 @@ impl ChunkPages {
             let from = k * r.bytes_per_chunk;
             if from < r.bytes {
                 let to = (from + r.bytes_per_chunk).min(r.bytes);
-                populate(r.start + from, r.start + to);
+                if r.known_fresh || !first_page_resident(r.start + from, r.start + to) {
+                    populate(r.start + from, r.start + to);
+                }
             }
         }
     }
+}
+
+/// Whether the first page wholly inside `[start, end)` is resident (`mincore`): a reused array's part is,
+/// a fresh one's is not (its pages are mapped together, so one page tells). `true` where there is no
+/// whole page or the system cannot tell: nothing is then mapped ahead.
+fn first_page_resident(start: usize, end: usize) -> bool {
+    let first = start.next_multiple_of(PAGE);
+    if first + PAGE > end {
+        return true;
+    }
+    #[cfg(target_os = "linux")]
+    {
+        let mut resident = 0u8;
+        // SAFETY: one page of a buffer the call owns; `mincore` writes one byte per page into `resident`.
+        let rc = unsafe { libc::mincore(first as *mut libc::c_void, PAGE, &mut resident) };
+        rc != 0 || resident & 1 == 1
+    }
+    #[cfg(not(target_os = "linux"))]
+    true
 }
 
 /// Map the pages wholly inside the byte range `[start, end)`.
@@ -344,6 +372,31 @@ mod tests {
             assert!(takers(&pages).iter().all(|&t| t == Taker::Chunk as u8));
             assert!(buf.resident().iter().all(|&r| r));
         }
+    }
+
+    #[test]
+    fn a_callers_buffer_is_mapped_where_it_is_not_resident_yet() {
+        if setting() == Populate::Off {
+            return;
+        }
+        // The first half written (resident), the second never touched.
+        let buf = Fresh::new(CHUNK * CHUNKS * 8);
+        let half = CHUNK * CHUNKS / 2;
+        // SAFETY: the first half of the mapping, written before any other borrow of it.
+        unsafe { std::slice::from_raw_parts_mut(buf.ptr, half).fill(7) };
+        let resident = buf.resident();
+        assert!(resident[..resident.len() / 2].iter().all(|&r| r));
+        assert!(resident[resident.len() / 2..].iter().all(|&r| !r));
+        let pages = ChunkPages::new(
+            &[(Pages::Unknown, Some(buf.values()), 1)],
+            CHUNK,
+            CHUNK * CHUNKS,
+        );
+        pages.alongside(true, || (0..CHUNKS).for_each(|k| pages.before_chunk(k)));
+        assert!(buf.resident().iter().all(|&r| r));
+        // What was written is kept; the rest is zero.
+        assert!(buf.values()[..half].iter().all(|&v| v == 7));
+        assert!(buf.values()[half..].iter().all(|&v| v == 0));
     }
 
     #[test]
