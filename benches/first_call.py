@@ -19,6 +19,9 @@ one, whichever takes a chunk first; ``chunk``: each chunk mapping its own part o
 fault per page), interleaved with the policies. With the helper, a first call's CPU time exceeds its wall
 time: the mapping it overlaps is the helper's.
 
+``--out`` times calls into ``out=`` arrays made by ``numpy.empty`` in the child (fresh memory, reused by
+the warm calls) instead of new result arrays.
+
 The operating system's floor is printed beside them: a fresh process maps a fresh region of the call's
 output size (113 bytes per point: the eigenvalue, the eigenvector and the status) with the same
 ``MADV_POPULATE_WRITE`` and nothing else. Its time per point is what a first call pays on top of a warm one
@@ -47,11 +50,13 @@ CHILD = textwrap.dedent(
     sys.path.insert(0, {benches!r})
     from python_vs_numpy import airplanes
     import phugoid
-    n, threads = {n}, {threads}
+    n, threads, into = {n}, {threads}, {into}
     d = airplanes(n)
+    # With --out, new numpy.empty arrays (fresh memory), made before the clock starts and reused.
+    out = (np.empty(n, complex), np.empty((n, 6), complex), np.empty(n, np.uint8)) if into else None
     def timed():
         t0, c0 = time.perf_counter(), time.process_time()
-        r = phugoid.exact(**d, threads=threads)
+        r = phugoid.exact(**d, threads=threads, out=out)
         return time.perf_counter() - t0, time.process_time() - c0
     first = timed()
     warm = [timed() for _ in range(3)]
@@ -103,9 +108,9 @@ def free_huge_blocks_mib() -> float:
     return pages * 4 / 1024
 
 
-def run_child(n: int, threads: int, policy: str, populate: str) -> dict[str, float]:
+def run_child(n: int, threads: int, policy: str, populate: str, into: bool) -> dict[str, float]:
     env = dict(os.environ, PHUGOID_HUGE_PAGES=policy, PHUGOID_POPULATE=populate, OPENBLAS_NUM_THREADS="1")
-    code = CHILD.format(benches=os.path.dirname(os.path.abspath(__file__)), n=n, threads=threads)
+    code = CHILD.format(benches=os.path.dirname(os.path.abspath(__file__)), n=n, threads=threads, into=into)
     out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
@@ -125,6 +130,7 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--policies", nargs="+", default=["auto", "advise", "off"])
     ap.add_argument("--populate", nargs="+", default=["on"], choices=["on", "chunk", "off"])
+    ap.add_argument("--out", action="store_true", help="call into new numpy.empty out= arrays")
     args = ap.parse_args()
     print(f"THP enabled: {thp('enabled')}\nTHP defrag:  {thp('defrag')}")
     print(f"free memory in >= 2 MiB blocks at start: {free_huge_blocks_mib():.0f} MiB")
@@ -140,7 +146,7 @@ def main() -> None:
         floors: list[dict[str, float]] = []
         for _ in range(args.runs):
             for s in settings:
-                results[s].append(run_child(n, args.threads, *s))
+                results[s].append(run_child(n, args.threads, *s, args.out))
             floors.append(run_floor(n))
         for s in settings:
             cells = []
