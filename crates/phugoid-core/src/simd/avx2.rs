@@ -15,7 +15,7 @@
 //! `#[inline(always)]`, so that they are compiled into those `#[target_feature(enable = "avx2")]`
 //! functions.
 
-use super::pairs::BLOCK;
+use super::pairs::{PairBlocks, BLOCK};
 use super::streaming::Place;
 use super::{BlockWriter, OverGroups, Real, VectorGroup};
 use std::arch::x86_64::*;
@@ -42,25 +42,16 @@ impl Avx2 {
         unsafe { avx2(body) }
     }
 
-    /// [`super::select_pairs`] over whole blocks of [`BLOCK`] points (a remainder is left untouched),
-    /// compiled with AVX2: per four points the status bytes compared into a lane mask, the two columns
+    /// [`super::select_pairs`] over its whole blocks of [`BLOCK`] points, compiled with AVX2: per four points the status bytes compared into a lane mask, the two columns
     /// blended with NaN and interleaved in registers, and stored from there as the writer says (streamed
     /// where it gives a whole line), where the compiler, given the bit selects, moves single values.
-    pub(super) fn select_pairs(
-        self,
-        re: &[f64],
-        im: &[f64],
-        status: &[u8],
-        code: u8,
-        flat: &mut [f64],
-        stream: bool,
-    ) {
+    pub(super) fn select_pairs(self, blocks: PairBlocks) {
         #[target_feature(enable = "avx2")]
-        fn avx2(re: &[f64], im: &[f64], status: &[u8], code: u8, flat: &mut [f64], stream: bool) {
-            select_blocks(re, im, status, code, flat, stream)
+        fn avx2(blocks: PairBlocks) {
+            select_blocks(blocks)
         }
         // SAFETY: the token exists, so the processor has AVX2.
-        unsafe { avx2(re, im, status, code, flat, stream) }
+        unsafe { avx2(blocks) }
     }
 }
 
@@ -234,12 +225,7 @@ fn point_major(z: &[F4; 12], out: &mut [f64; 48], stream: bool) {
                 (3, _mm256_permute2f128_pd::<0x31>(odd[a], odd[b])),
             ];
             for (p, v) in stores {
-                let at = out.as_mut_ptr().add(12 * p + 4 * k);
-                if stream {
-                    _mm256_stream_pd(at, v);
-                } else {
-                    _mm256_storeu_pd(at, v);
-                }
+                store_register(out.as_mut_ptr().add(12 * p + 4 * k), v, stream);
             }
         }
     }
@@ -293,8 +279,16 @@ fn selected_pairs(re: &[f64], im: &[f64], status: &[u8], code: u8, nan: F4) -> [
 /// a block's values are stored straight from the registers (non-temporal where the writer gives a
 /// streamed line), or through the stack where it gives no place (a streamed output's ragged head).
 #[inline(always)]
-fn select_blocks(re: &[f64], im: &[f64], status: &[u8], code: u8, flat: &mut [f64], stream: bool) {
+fn select_blocks(blocks: PairBlocks) {
     const { assert!(BLOCK == 8) };
+    let PairBlocks {
+        re,
+        im,
+        status,
+        code,
+        flat,
+        stream,
+    } = blocks;
     let mut written = BlockWriter::new(flat, stream);
     let nan = F4::splat(f64::NAN);
     let blocks = re
@@ -326,16 +320,25 @@ fn select_blocks(re: &[f64], im: &[f64], status: &[u8], code: u8, flat: &mut [f6
 fn store(v: &[__m256d; 4], out: &mut [f64; 16], stream: bool) {
     debug_assert!(!stream || (out.as_ptr() as usize).is_multiple_of(64));
     for (k, &v) in v.iter().enumerate() {
-        // SAFETY: AVX (module documentation); each store writes 4 values at `4 k`, k < 4, of `out`; with
-        // `stream`, `out` is 64-byte aligned (a `Place::Streamed`), so each store is at a 32-byte boundary,
-        // as vmovntpd requires.
-        unsafe {
-            let at = out.as_mut_ptr().add(4 * k);
-            if stream {
-                _mm256_stream_pd(at, v);
-            } else {
-                _mm256_storeu_pd(at, v);
-            }
+        // SAFETY: each store writes 4 values at `4 k`, k < 4, of `out`; with `stream`, `out` is 64-byte
+        // aligned (a `Place::Streamed`), so each store is at a 32-byte boundary.
+        unsafe { store_register(out.as_mut_ptr().add(4 * k), v, stream) }
+    }
+}
+
+/// `v` into the four values at `at`: `vmovntpd` where `stream`, else `vmovupd`.
+///
+/// # Safety
+/// `at` must be valid for writing four `f64`s, and 32-byte aligned where `stream` (as vmovntpd requires);
+/// AVX must be available (module documentation).
+#[inline(always)]
+unsafe fn store_register(at: *mut f64, v: __m256d, stream: bool) {
+    // SAFETY: the caller's contract.
+    unsafe {
+        if stream {
+            _mm256_stream_pd(at, v);
+        } else {
+            _mm256_storeu_pd(at, v);
         }
     }
 }

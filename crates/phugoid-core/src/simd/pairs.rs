@@ -22,48 +22,6 @@ pub(crate) fn select_pairs(
     assert!(im.len() == n && status.len() == n && flat.len() == 2 * n);
     let full = n - n % BLOCK;
     let (blocks, tail) = flat.split_at_mut(2 * full);
-    let (re_blocks, im_blocks, status_blocks) = (&re[..full], &im[..full], &status[..full]);
-    let mut explicit = false;
-    #[cfg(target_arch = "x86_64")]
-    if super::current() == super::Isa::Avx2 {
-        if let Some(token) = super::avx2::Avx2::detect() {
-            token.select_pairs(re_blocks, im_blocks, status_blocks, code, blocks, stream);
-            explicit = true;
-        }
-    }
-    if !explicit {
-        // The baseline and AVX-512: the portable loop, compiled for the best of them.
-        struct Loop<'a> {
-            re: &'a [f64],
-            im: &'a [f64],
-            status: &'a [u8],
-            code: u8,
-            flat: &'a mut [f64],
-            stream: bool,
-        }
-        impl Compiled for Loop<'_> {
-            type Out = ();
-            #[inline(always)]
-            fn run(self) {
-                portable_blocks(
-                    self.re,
-                    self.im,
-                    self.status,
-                    self.code,
-                    self.flat,
-                    self.stream,
-                )
-            }
-        }
-        best(Loop {
-            re: re_blocks,
-            im: im_blocks,
-            status: status_blocks,
-            code,
-            flat: blocks,
-            stream,
-        });
-    }
     for (i, pair) in (full..n).zip(tail.chunks_exact_mut(2)) {
         pair.copy_from_slice(&if status[i] == code {
             [re[i], im[i]]
@@ -71,30 +29,62 @@ pub(crate) fn select_pairs(
             [f64::NAN; 2]
         });
     }
+    let blocks = PairBlocks {
+        re: &re[..full],
+        im: &im[..full],
+        status: &status[..full],
+        code,
+        flat: blocks,
+        stream,
+    };
+    #[cfg(target_arch = "x86_64")]
+    if super::current() == super::Isa::Avx2 {
+        if let Some(token) = super::avx2::Avx2::detect() {
+            return token.select_pairs(blocks);
+        }
+    }
+    // The baseline and AVX-512: the portable loop, compiled for the best of them.
+    best(blocks)
 }
 
-/// [`select_pairs`] over whole blocks, on plain `f64`s: blocks of two cache lines, selected branch-free
-/// through bit masks (a branch per point, or stores of single values that the line's loads then wait for,
-/// cost more than the rest of the loop).
-#[inline(always)]
-fn portable_blocks(
-    re: &[f64],
-    im: &[f64],
-    status: &[u8],
-    code: u8,
-    flat: &mut [f64],
-    stream: bool,
-) {
-    let mut written = BlockWriter::new(flat, stream);
-    let nan = f64::NAN.to_bits();
-    for i0 in (0..re.len()).step_by(BLOCK) {
-        let mut line = [0.0; 2 * BLOCK];
-        for l in 0..BLOCK {
-            let keep = u64::from(status[i0 + l] == code).wrapping_neg();
-            line[2 * l] = f64::from_bits((re[i0 + l].to_bits() & keep) | (nan & !keep));
-            line[2 * l + 1] = f64::from_bits((im[i0 + l].to_bits() & keep) | (nan & !keep));
+/// The whole blocks of a [`select_pairs`] call: `re`, `im`, `status` of [`BLOCK`]-point blocks, and the
+/// output `flat` they fill (twice as long), streamed if `stream`. The one job both instruction sets' loops
+/// are given.
+pub(super) struct PairBlocks<'a> {
+    pub(super) re: &'a [f64],
+    pub(super) im: &'a [f64],
+    pub(super) status: &'a [u8],
+    pub(super) code: u8,
+    pub(super) flat: &'a mut [f64],
+    pub(super) stream: bool,
+}
+
+/// The portable loop over plain `f64`s: blocks of two cache lines, selected branch-free through bit masks
+/// (a branch per point, or stores of single values that the line's loads then wait for, cost more than the
+/// rest of the loop).
+impl Compiled for PairBlocks<'_> {
+    type Out = ();
+    #[inline(always)]
+    fn run(self) {
+        let Self {
+            re,
+            im,
+            status,
+            code,
+            flat,
+            stream,
+        } = self;
+        let mut written = BlockWriter::new(flat, stream);
+        let nan = f64::NAN.to_bits();
+        for i0 in (0..re.len()).step_by(BLOCK) {
+            let mut line = [0.0; 2 * BLOCK];
+            for l in 0..BLOCK {
+                let keep = u64::from(status[i0 + l] == code).wrapping_neg();
+                line[2 * l] = f64::from_bits((re[i0 + l].to_bits() & keep) | (nan & !keep));
+                line[2 * l + 1] = f64::from_bits((im[i0 + l].to_bits() & keep) | (nan & !keep));
+            }
+            written.push_block(&line);
         }
-        written.push_block(&line);
+        written.finish();
     }
-    written.finish();
 }
