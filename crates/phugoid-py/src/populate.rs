@@ -188,55 +188,52 @@ impl ChunkPages {
         })
     }
 
-    /// Map chunk `k`'s share of every fresh buffer.
+    /// Map chunk `k`'s share of every buffer: its whole pages, where the buffer is fresh or (a caller's
+    /// array) its first page is not resident yet.
     fn map(&self, k: usize) {
         for r in &self.regions {
-            let from = k * r.bytes_per_chunk;
-            if from < r.bytes {
-                let to = (from + r.bytes_per_chunk).min(r.bytes);
-                if r.known_fresh || !first_page_resident(r.start + from, r.start + to) {
-                    populate(r.start + from, r.start + to);
-                }
+            let from = r.start + k * r.bytes_per_chunk;
+            let to = (from + r.bytes_per_chunk).min(r.start + r.bytes);
+            // The pages wholly inside the chunk's part (shared pages fault as usual).
+            let (first, last) = (from.next_multiple_of(PAGE), to / PAGE * PAGE);
+            if last > first && (r.known_fresh || !resident(first)) {
+                populate(first, last);
             }
         }
     }
 }
 
-/// Whether the first page wholly inside `[start, end)` is resident (`mincore`): a reused array's part is,
-/// a fresh one's is not (its pages are mapped together, so one page tells). `true` where there is no
-/// whole page or the system cannot tell: nothing is then mapped ahead.
-fn first_page_resident(start: usize, end: usize) -> bool {
-    let first = start.next_multiple_of(PAGE);
-    if first + PAGE > end {
-        return true;
-    }
+/// Whether the page at `page` is resident (`mincore`): a reused array's part is, a fresh one's is not (its
+/// pages are mapped together, so one page tells). `true` where the system cannot tell: nothing is then
+/// mapped ahead.
+fn resident(page: usize) -> bool {
     #[cfg(target_os = "linux")]
     {
         let mut resident = 0u8;
         // SAFETY: one page of a buffer the call owns; `mincore` writes one byte per page into `resident`.
-        let rc = unsafe { libc::mincore(first as *mut libc::c_void, PAGE, &mut resident) };
+        let rc = unsafe { libc::mincore(page as *mut libc::c_void, PAGE, &mut resident) };
         rc != 0 || resident & 1 == 1
     }
     #[cfg(not(target_os = "linux"))]
-    true
+    {
+        let _ = page;
+        true
+    }
 }
 
-/// Map the pages wholly inside the byte range `[start, end)`.
-fn populate(start: usize, end: usize) {
-    let (first, last) = (start.next_multiple_of(PAGE), end / PAGE * PAGE);
+/// Map the whole pages `[first, last)` (page-aligned, `first < last`).
+fn populate(first: usize, last: usize) {
     #[cfg(target_os = "linux")]
-    if last > first {
-        // SAFETY: the range lies inside a buffer the call owns for as long as it runs (the helper is joined
-        // before the call returns). Populating maps the range's pages (zeroed if not yet mapped) and
-        // never changes what they hold, so it may run while the chunk that owns them writes them. An error
-        // (an older kernel) only leaves the pages to fault.
-        unsafe {
-            libc::madvise(
-                first as *mut libc::c_void,
-                last - first,
-                libc::MADV_POPULATE_WRITE,
-            );
-        }
+    // SAFETY: the range lies inside a buffer the call owns for as long as it runs (the helper is joined
+    // before the call returns). Populating maps the range's pages (zeroed if not yet mapped) and never
+    // changes what they hold, so it may run while the chunk that owns them writes them. An error (an older
+    // kernel) only leaves the pages to fault.
+    unsafe {
+        libc::madvise(
+            first as *mut libc::c_void,
+            last - first,
+            libc::MADV_POPULATE_WRITE,
+        );
     }
     #[cfg(not(target_os = "linux"))]
     let _ = (first, last);
