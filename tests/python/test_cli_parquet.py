@@ -141,6 +141,34 @@ def test_a_sweep_as_parquet_has_typed_columns_equal_to_the_csv(tmp_path: Path) -
     assert_floats_equal(frame["exact_real_root_1"], pdf["exact_real_root_1"].to_numpy(), "exact_real_root_1")
 
 
+def test_every_float_column_has_statistics_that_pyarrow_reads(tmp_path: Path) -> None:
+    """Row-group min/max of every DOUBLE column, readable by pyarrow, equal to the column's own extremes:
+    what lets a reader skip row groups (``filters=``, polars' predicates). Float columns in the
+    IEEE_754_TOTAL_ORDER column order (the parquet crate from 60 on) are statistics pyarrow 26 ignores
+    (``has_min_max`` false), and a footer polars 1.x cannot read at all."""
+    out = run([*SWEEP, "-o", "t.parquet"], tmp_path)
+    assert out.returncode == 0, out.stderr
+    f = pq.ParquetFile(tmp_path / "t.parquet")
+    table = f.read()
+    checked = 0
+    for g in range(f.metadata.num_row_groups):
+        group = f.read_row_group(g)
+        for k in range(f.metadata.num_columns):
+            column = f.metadata.row_group(g).column(k)
+            if column.physical_type != "DOUBLE":
+                continue
+            values = group.column(column.path_in_schema).drop_null().to_numpy()
+            stats = column.statistics
+            assert stats is not None and stats.null_count == group.column(k).null_count, column.path_in_schema
+            if values.size == 0:
+                continue
+            assert stats.has_min_max, column.path_in_schema
+            # (Compared as numbers: the zeros' signs in statistics follow the format's rule, not the data.)
+            assert stats.min == values.min() and stats.max == values.max(), column.path_in_schema
+            checked += 1
+    assert checked >= 20, f"{checked} DOUBLE columns with values in {table.num_columns}"
+
+
 def test_a_response_as_parquet_is_the_csv_bit_for_bit(tmp_path: Path) -> None:
     csv_path, pq_path = both(RESPONSE, tmp_path)
     frame = read_csv(csv_path)

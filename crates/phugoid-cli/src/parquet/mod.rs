@@ -26,6 +26,9 @@
 //! doubles only grows the file), status columns dictionary-encoded (a handful of distinct names), text
 //! columns dictionary-encoded in a row group whose cells repeat and PLAIN where they are nearly all
 //! distinct (a name per row: the dictionary would hold every cell and cost a hash of each).
+//! Why parquet-rs 59 and not 60: 60 puts float columns in the IEEE_754_TOTAL_ORDER column order, whose
+//! statistics pyarrow 26 ignores (no row group skipped by a number's range) and whose footer polars 1.x
+//! cannot read; 59 writes the type-defined order, as pyarrow does.
 //! A row group's columns are encoded in parallel into memory, then appended in order. The measured build
 //! time and file sizes are in `benches/README.md`.
 

@@ -183,6 +183,47 @@ fn the_schema_types_are_double_boolean_and_utf8_strings_with_a_dictionary_for_st
     );
 }
 
+/// Every column in its type's defined order, the one every reader knows: the parquet crate from 60 on puts
+/// float columns in IEEE_754_TOTAL_ORDER, whose statistics pyarrow 26 ignores and whose footer polars 1.x
+/// rejects. And the real column's row-group statistics are its extremes.
+#[test]
+fn columns_are_in_the_type_defined_order_with_the_real_columns_extremes() {
+    use parquet::basic::{ColumnOrder, SortOrder};
+    use parquet::file::statistics::Statistics;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("t.parquet");
+    write_two_chunks(&path);
+    let r = parquet::file::serialized_reader::SerializedFileReader::new(
+        std::fs::File::open(&path).unwrap(),
+    )
+    .unwrap();
+    let meta = r.metadata();
+    let orders = meta.file_metadata().column_orders().expect("column orders");
+    assert_eq!(orders.len(), fields().len());
+    for order in orders {
+        assert!(
+            matches!(order, ColumnOrder::TYPE_DEFINED_ORDER(_)),
+            "{order:?}"
+        );
+    }
+    assert_eq!(
+        orders[0],
+        ColumnOrder::TYPE_DEFINED_ORDER(SortOrder::SIGNED)
+    );
+    // Row group 0's reals are 0.1, null (the NaN), -0.0 and 1e-310; row group 1's is f64::MAX.
+    let extremes: Vec<(f64, f64)> = (0..meta.num_row_groups())
+        .map(|g| match meta.row_group(g).column(0).statistics() {
+            Some(Statistics::Double(s)) => (
+                *s.min_opt().expect("a minimum"),
+                *s.max_opt().expect("a maximum"),
+            ),
+            other => panic!("row group {g}: {other:?}"),
+        })
+        .collect();
+    assert_eq!(extremes, [(-0.0, 0.1), (f64::MAX, f64::MAX)]);
+    assert!(extremes[0].0.is_sign_negative());
+}
+
 #[test]
 fn a_writer_dropped_before_finish_leaves_no_file() {
     let dir = tempfile::tempdir().unwrap();
