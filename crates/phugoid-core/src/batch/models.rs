@@ -69,7 +69,8 @@ impl ModelColumns {
     /// Columns laid out by a reader column by column: row `i` holds a model where `has_model[i]`, its
     /// values as [`ModelColumns::push`] writes them (the full model's terms zero where absent, C_D/C_L NaN
     /// where not given); every other row is made the placeholder of a row without one here. All of the
-    /// same length.
+    /// same length. (Only the case-file reader lays columns out so.)
+    #[cfg(feature = "files")]
     pub(crate) fn from_columns(
         mut base: [Vec<f64>; 8],
         mut extras: [Vec<f64>; 8],
@@ -99,7 +100,7 @@ impl ModelColumns {
     }
 
     /// The same columns and flags, bit for bit (NaN placeholders included).
-    #[cfg(test)]
+    #[cfg(all(test, feature = "files"))]
     pub(crate) fn same_bits(&self, other: &Self) -> bool {
         let bits = |c: &Vec<f64>| c.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         let all = |s: &Self| {
