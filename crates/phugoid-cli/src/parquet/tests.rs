@@ -3,6 +3,7 @@
 use super::*;
 use crate::output::TEMP_PREFIX;
 use parquet::file::reader::FileReader;
+use parquet::file::serialized_reader::SerializedFileReader;
 use parquet::record::Field as RecordField;
 use phugoid_core::Status;
 use std::path::Path;
@@ -24,6 +25,11 @@ fn listing(dir: &Path) -> Vec<String> {
         .collect();
     v.sort();
     v
+}
+
+/// The parquet crate's own reader of `path`.
+fn crate_reader(path: &Path) -> SerializedFileReader<std::fs::File> {
+    SerializedFileReader::new(std::fs::File::open(path).unwrap()).unwrap()
 }
 
 /// Two chunks, with nulls in every kind that has them and values whose bits must survive.
@@ -130,10 +136,7 @@ fn the_schema_types_are_double_boolean_and_utf8_strings_with_a_dictionary_for_st
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("t.parquet");
     write_two_chunks(&path);
-    let r = parquet::file::serialized_reader::SerializedFileReader::new(
-        std::fs::File::open(&path).unwrap(),
-    )
-    .unwrap();
+    let r = crate_reader(&path);
     let schema = r.metadata().file_metadata().schema_descr_ptr();
     let types: Vec<String> = schema
         .columns()
@@ -193,10 +196,7 @@ fn columns_are_in_the_type_defined_order_with_the_real_columns_extremes() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("t.parquet");
     write_two_chunks(&path);
-    let r = parquet::file::serialized_reader::SerializedFileReader::new(
-        std::fs::File::open(&path).unwrap(),
-    )
-    .unwrap();
+    let r = crate_reader(&path);
     let meta = r.metadata();
     let orders = meta.file_metadata().column_orders().expect("column orders");
     assert_eq!(orders.len(), fields().len());
@@ -348,10 +348,7 @@ fn text_is_dictionary_encoded_only_where_its_cells_repeat() {
         w.write(&[Cells::Text(&text)]).unwrap();
     }
     w.finish().unwrap();
-    let r = parquet::file::serialized_reader::SerializedFileReader::new(
-        std::fs::File::open(&path).unwrap(),
-    )
-    .unwrap();
+    let r = crate_reader(&path);
     let dictionary = |g: usize| {
         r.metadata()
             .row_group(g)
