@@ -111,6 +111,36 @@ impl<'a> DerivativeColumns<'a> {
         ]
     }
 
+    /// The first `n` points (`n <= len()`), every column sliced to exactly `n`.
+    ///
+    /// (Written out, not with `array::map`: the compiler then sees that every length is `n`, where through
+    /// a closure it saw eight lengths, and it checked a lane group's bounds against each.)
+    #[inline(always)]
+    pub(crate) fn prefix(&self, n: usize) -> Self {
+        let e = &self.extras;
+        let extra = |k: usize| e[k].map(|c| &c[..n]);
+        Self {
+            rx: &self.rx[..n],
+            rz: &self.rz[..n],
+            rm: &self.rm[..n],
+            rg: &self.rg[..n],
+            rx_alpha: &self.rx_alpha[..n],
+            rz_alpha: &self.rz_alpha[..n],
+            rm_alpha: &self.rm_alpha[..n],
+            rm_q: &self.rm_q[..n],
+            extras: [
+                extra(0),
+                extra(1),
+                extra(2),
+                extra(3),
+                extra(4),
+                extra(5),
+                extra(6),
+                extra(7),
+            ],
+        }
+    }
+
     /// Number of points (the length of `rx`; [`DerivativeColumns::new`] checks the others).
     pub fn len(&self) -> usize {
         self.rx.len()

@@ -26,12 +26,16 @@ impl<const L: usize> Fetch<Lanes<L>> for At {
 }
 
 /// The consecutive points from `.0`, as a vector pass's lane group.
+///
+/// Why each column is sliced to exactly the group's points: over a [`Source::prefix`], whose columns all
+/// have the same length, the compiler then finds the columns' bounds checks the same one and makes it
+/// once per group (sliced from `.0` on, it checked each column twice).
 pub(super) struct GroupAt(pub usize);
 
 impl<G: VectorGroup> Fetch<G> for GroupAt {
     #[inline(always)]
     fn fetch(&self, column: &[f64]) -> G {
-        G::load(&column[self.0..])
+        G::load(&column[self.0..self.0 + G::POINTS])
     }
 }
 
@@ -84,6 +88,9 @@ pub(super) trait Source: Sync {
     type KernelIn<const L: usize>: KernelInput<Lanes<L>>;
     /// Number of points.
     fn len(&self) -> usize;
+    /// The first `n` points (`n <= len()`), every column sliced to exactly `n`: what a loop over lane
+    /// groups reads, so that each group's bounds check is one ([`GroupAt`]).
+    fn prefix(&self, n: usize) -> Self;
     /// The input `f` reads.
     fn input<T: Real, F: Fetch<T>>(&self, f: &F) -> Self::In<T>;
     /// The kernel pass's input for the lane group `f` reads.
@@ -102,6 +109,10 @@ impl Source for DerivativeColumns<'_> {
     #[inline(always)]
     fn len(&self) -> usize {
         DerivativeColumns::len(self)
+    }
+    #[inline(always)]
+    fn prefix(&self, n: usize) -> Self {
+        DerivativeColumns::prefix(self, n)
     }
     /// The eight inputs themselves: the kernel forms Eq. (1)'s quartic in registers.
     #[inline(always)]
@@ -161,6 +172,10 @@ impl Source for FullChunk<'_> {
     #[inline(always)]
     fn len(&self) -> usize {
         self.0.len()
+    }
+    #[inline(always)]
+    fn prefix(&self, n: usize) -> Self {
+        Self(self.0.prefix(n))
     }
     /// The quartic and validity of the lane group, formed [`PREPARED_LANES`] points at a time.
     #[inline(always)]

@@ -2,7 +2,7 @@
 
 use super::columns::write_vector;
 use super::options::VectorWrite;
-use super::source::{GroupAt, One, Source};
+use super::source::{Fetch, GroupAt, One, Source};
 use crate::exact::structured::{self, VectorInput};
 use crate::simd::{self, BlockWriter, OverGroups, VectorGroup};
 use num_complex::Complex64;
@@ -61,10 +61,13 @@ fn vectors<G: VectorGroup, S: Source>(
     let flat: &mut [f64] = bytemuck::cast_slice_mut(out);
     let mut written = BlockWriter::new(&mut flat[..12 * full], how.stream);
     let mut exceptions = Vec::new();
+    // The groups' own copy of the columns, each sliced to `full`: one bounds check per group
+    // ([`GroupAt`]).
+    let (groups, group_re, group_im) = (cols.prefix(full), &re[..full], &im[..full]);
     for i0 in (0..full).step_by(G::POINTS) {
-        let x: S::In<G> = cols.input(&GroupAt(i0));
-        let lr = G::load(&re[i0..]);
-        let li = G::load(&im[i0..]);
+        let x: S::In<G> = groups.input(&GroupAt(i0));
+        let at = GroupAt(i0);
+        let (lr, li): (G, G) = (at.fetch(group_re), at.fetch(group_im));
         let (w, sound) = x.raw_vector(lr, li);
         let (norm2, zeta2, pr, pi) = structured::normalization(&w);
         let mut z = structured::rotated(&w, pr, pi);

@@ -1,5 +1,6 @@
 //! Four airplanes in one AVX register: [`F4`], the [`Real`] arithmetic written with explicit
-//! instructions, for the eigenvector pass on processors with AVX2 but not AVX-512.
+//! instructions, for the eigenvector pass on processors with AVX2 but not AVX-512, which runs on two of
+//! them side by side ([`Twice`]: eight airplanes per group, two independent chains in flight).
 //!
 //! The same reason as [`super::avx512`]'s `F8`: given [`super::Lanes`], the compiler computes the
 //! normalization's square roots and divisions lane by lane and moves the results through the stack. `F4`
@@ -17,6 +18,7 @@
 
 use super::pairs::{PairBlocks, BLOCK};
 use super::streaming::Place;
+use super::twice::Twice;
 use super::{BlockWriter, OverGroups, Real, VectorGroup};
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
@@ -31,12 +33,12 @@ impl Avx2 {
         std::arch::is_x86_feature_detected!("avx2").then_some(Avx2(()))
     }
 
-    /// `body.run::<F4>()`, compiled with AVX2.
+    /// `body.run::<Twice<F4>>()`, compiled with AVX2.
     #[inline]
     pub(super) fn run<B: OverGroups>(self, body: B) -> B::Out {
         #[target_feature(enable = "avx2")]
         fn avx2<B: OverGroups>(body: B) -> B::Out {
-            body.run::<F4>()
+            body.run::<Twice<F4>>()
         }
         // SAFETY: the token exists, so the processor has AVX2.
         unsafe { avx2(body) }

@@ -6,8 +6,8 @@
 //! - [`best`]: run a [`Compiled`] body compiled for the best instruction set the processor has (AVX-512F,
 //!   AVX2 or the baseline x86-64 target), chosen at run time.
 //! - [`best_group`]: the same for a body generic over a [`VectorGroup`]: eight lanes in explicit AVX-512
-//!   registers (`avx512::F8`) where the processor has them, four in explicit AVX registers (`avx2::F4`)
-//!   where it has AVX2, four portable [`Lanes`] elsewhere. `F8` and `F4` are private to their modules and
+//!   registers (`avx512::F8`) where the processor has them, eight in two explicit AVX registers
+//!   (`Twice<avx2::F4>`, `twice`) where it has AVX2, four portable [`Lanes`] elsewhere. `F8` and `F4` are private to their modules and
 //!   made only there, after the processor check (an `avx512::Avx512` or `avx2::Avx2` token that only
 //!   `is_x86_feature_detected!` gives): a safe caller cannot make one on a processor without the
 //!   instruction set.
@@ -29,6 +29,7 @@ mod complex;
 mod lanes;
 mod pairs;
 mod streaming;
+mod twice;
 
 pub(crate) use complex::Complex;
 pub(crate) use lanes::{LaneMask, Lanes};
@@ -155,7 +156,7 @@ impl Real for f64 {
 pub(crate) enum Isa {
     /// The baseline target (SSE2 on x86-64).
     Baseline,
-    /// AVX2 (x86-64): [`best_group`] uses four lanes in explicit registers.
+    /// AVX2 (x86-64): [`best_group`] uses eight lanes in two explicit registers.
     Avx2,
     /// AVX-512F (x86-64): [`best_group`] uses eight lanes in explicit registers.
     Avx512,
@@ -270,8 +271,10 @@ pub(crate) trait OverGroups {
 }
 
 /// `body.run::<G>()` with the best group the processor has: eight lanes in explicit AVX-512 registers, or
-/// four in explicit AVX registers where it has AVX2 (where the compiler, given [`Lanes`], computes square
-/// roots and divisions lane by lane), otherwise [`VECTOR_LANES`] portable lanes compiled for the baseline.
+/// where it has AVX2 eight in two explicit AVX registers side by side (where the compiler, given
+/// [`Lanes`], computes square roots and divisions lane by lane; two registers, so that the processor has a
+/// second chain of them to work on: `twice`), otherwise [`VECTOR_LANES`] portable lanes compiled for the
+/// baseline.
 #[inline]
 pub(crate) fn best_group<B: OverGroups>(body: B) -> B::Out {
     #[cfg(target_arch = "x86_64")]
