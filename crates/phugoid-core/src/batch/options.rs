@@ -33,8 +33,9 @@ impl Default for BatchOptions {
 /// How a batch writes its eigenvector outputs (96 bytes per point and mode): the values are the same.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum VectorStores {
-    /// [`VectorStores::Streaming`] when the call's vector output is at least [`STREAMING_BYTES`],
-    /// [`VectorStores::Cached`] below.
+    /// [`VectorStores::Streaming`] when the call's vector output is at least [`STREAMING_BYTES`] and
+    /// streaming pays on this processor (its instruction set's measured rule), [`VectorStores::Cached`]
+    /// otherwise.
     #[default]
     Auto,
     /// Ordinary stores: the vectors end in cache, for a consumer that reads them at once.
@@ -59,7 +60,7 @@ impl VectorStores {
     /// Whether an output of `bytes` is streamed.
     pub(super) fn streams_bytes(self, bytes: usize) -> bool {
         match self {
-            VectorStores::Auto => bytes >= STREAMING_BYTES,
+            VectorStores::Auto => bytes >= STREAMING_BYTES && crate::simd::streaming_pays(),
             VectorStores::Cached => false,
             VectorStores::Streaming => true,
         }

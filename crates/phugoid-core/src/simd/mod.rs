@@ -205,6 +205,17 @@ pub(crate) fn forced<R>(isa: Isa, f: impl FnOnce() -> R) -> R {
     r
 }
 
+/// Whether non-temporal stores pay for an output much larger than the caches on this processor, as
+/// measured with each instruction set's eigenvector pass (benches/README.md, python section): where it is
+/// AVX-512's (eight points per group, twelve whole lines stored at once) streaming was about 8% faster
+/// than ordinary stores; where it is AVX2's (two groups of four) ordinary stores were 4-5% faster on one
+/// thread, and streaming 28% slower on two (the stores then waited on the write-combining buffers). The
+/// baseline is measured nowhere and keeps ordinary stores.
+#[inline]
+pub(crate) fn streaming_pays() -> bool {
+    current() == Isa::Avx512
+}
+
 /// The instruction set to use now.
 #[inline]
 fn current() -> Isa {
