@@ -96,8 +96,8 @@ pub(crate) fn run_batch_into(
     let cd_over_cl = soa.cd_over_cl();
     // The core sees one chunk at a time: whether to stream (the vectors and the eigenvalues) is decided on
     // the whole output, by the core's rule (its size, and whether streaming pays on this processor). Not
-    // into fresh pages: a chunk's fresh pages were just zeroed through the cache (by
-    // `populate` or by their faults), and a streaming store would evict the lines it could have written.
+    // into fresh pages: a chunk's fresh pages were just zeroed through the cache (by `populate` or by
+    // their faults), and a streaming store would evict the lines it could have written.
     // (Chunks a helper thread mapped were zeroed on its processor; streaming into those was no faster.)
     let fresh = dest.pages.contains(&Pages::Fresh);
     let vector_stores = if VectorStores::Auto.streams(n) && !fresh {

@@ -65,8 +65,8 @@ fn vectors<G: VectorGroup, S: Source>(
     // ([`GroupAt`]).
     let (groups, group_re, group_im) = (cols.prefix(full), &re[..full], &im[..full]);
     for i0 in (0..full).step_by(G::POINTS) {
-        let x: S::In<G> = groups.input(&GroupAt(i0));
         let at = GroupAt(i0);
+        let x: S::In<G> = groups.input(&at);
         let (lr, li): (G, G) = (at.fetch(group_re), at.fetch(group_im));
         let (w, sound) = x.raw_vector(lr, li);
         let (norm2, zeta2, pr, pi) = structured::normalization(&w);

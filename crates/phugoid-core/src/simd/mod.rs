@@ -7,10 +7,10 @@
 //!   AVX2 or the baseline x86-64 target), chosen at run time.
 //! - [`best_group`]: the same for a body generic over a [`VectorGroup`]: eight lanes in explicit AVX-512
 //!   registers (`avx512::F8`) where the processor has them, eight in two explicit AVX registers
-//!   (`Twice<avx2::F4>`, `twice`) where it has AVX2, four portable [`Lanes`] elsewhere. `F8` and `F4` are private to their modules and
-//!   made only there, after the processor check (an `avx512::Avx512` or `avx2::Avx2` token that only
-//!   `is_x86_feature_detected!` gives): a safe caller cannot make one on a processor without the
-//!   instruction set.
+//!   (`Twice<avx2::F4>`, `twice`) where it has AVX2, four portable [`Lanes`] elsewhere. `F8` and `F4` are
+//!   private to their modules and made only there, after the processor check (an `avx512::Avx512` or
+//!   `avx2::Avx2` token that only `is_x86_feature_detected!` gives): a safe caller cannot make one on a
+//!   processor without the instruction set.
 //! - [`select_pairs`]: two columns interleaved where a byte column holds a code, NaN elsewhere (the batch's
 //!   oscillatory roots), in explicit AVX registers where the processor has AVX2.
 //! - [`LineStream`] / [`BlockWriter`]: whole cache lines written with non-temporal stores.
